@@ -1,0 +1,120 @@
+"""The ``mvrank`` command: one subcommand per job, each a thin call into a room.
+
+``mvrank check SCENE... [--json] [--dps N | --float]`` builds M (eq. 50) for each scene's pattern and
+reports its instance, Theorem 1's case, shape, rank, bounds and verdict with the evidence. Bad input
+prints one line ``FIELD: what was wrong`` per file and exits with status 2, before any report is printed.
+Exit status 1 means a scene's ``expect`` block disagreed with the verdict.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from typing import Any
+
+from mvrank.errors import InputError
+from mvrank.numbers import to_float
+from mvrank.numeric.verdict import verdict_for
+from mvrank.scene import Scene, load_scene
+
+
+def check_scene(scene: Scene, dps: int | None = None, force_float: bool = False) -> dict[str, Any]:
+    """The report of ``mvrank check`` for one scene (a JSON-ready dict)."""
+    exact = scene.exact and dps is None and not force_float
+    M = scene.matrix()
+    if force_float and scene.exact:  # exact data, decided in float64 on purpose
+        M = [[to_float(e) for e in row] for row in M]
+    verdict = verdict_for(M, scene.pattern, exact=exact, dps=dps)
+    report = {"scene": scene.name, **verdict.to_json()}
+    if scene.exact and (scene.ground_truth_points or scene.ground_truth_lines):
+        report["ground_truth_mismatches"] = scene.ground_truth_mismatches()
+    if scene.expect:
+        got = {"rank": verdict.rank, "verdict": verdict.verdict}
+        report["expected"] = scene.expect
+        report["as_expected"] = all(got[k] == v for k, v in scene.expect.items())
+    return report
+
+
+def _table(reports: list[dict[str, Any]]) -> str:
+    head = ["file", "instance", "case", "shape", "rank", "bounds", "verdict", "exact", "expected"]
+    rows = []
+    for r in reports:
+        rows.append([
+            r["file"], r["instance"], r["case"], "×".join(map(str, r["shape"])),
+            "?" if r["rank"] is None else str(r["rank"]), "{}..{}".format(*r["bounds"]), r["verdict"],
+            "yes" if r["exact"] else "no",
+            "-" if "as_expected" not in r else ("ok" if r["as_expected"] else "MISMATCH"),
+        ])
+    widths = [max(len(h), *(len(row[i]) for row in rows)) for i, h in enumerate(head)]
+    lines = ["  ".join(h.ljust(w) for h, w in zip(head, widths, strict=True))]
+    lines.append("  ".join("-" * w for w in widths))
+    lines += ["  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)) for row in rows]
+    return "\n".join(lines)
+
+
+def _cmd_check(args: argparse.Namespace) -> int:
+    scenes: list[tuple[str, Scene]] = []
+    errors = []
+    for path in args.scenes:
+        try:
+            scenes.append((path, load_scene(path)))
+        except InputError as exc:
+            errors.append(f"{path}: {exc}")
+    if errors:
+        print("\n".join(errors), file=sys.stderr)
+        return 2
+    reports = []
+    progress = _progress(scenes, "check")
+    for path, scene in progress:
+        reports.append({"file": path, **check_scene(scene, dps=args.dps, force_float=args.float)})
+    if args.json:
+        out: Any = reports[0] if len(reports) == 1 else reports
+        print(json.dumps(out, indent=2, ensure_ascii=False))
+    else:
+        print(_table(reports))
+    return 1 if any(r.get("as_expected") is False for r in reports) else 0
+
+
+def _progress(items: Sequence, what: str):
+    try:
+        from tqdm import tqdm
+    except ImportError:  # pragma: no cover - tqdm is a dependency; keep the CLI usable without it
+        return items
+    return tqdm(items, desc=what, unit="scene", disable=None, leave=False, file=sys.stderr)
+
+
+def _positive(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from None
+    if not 5 <= value <= 100000:
+        raise argparse.ArgumentTypeError(f"expected digits between 5 and 100000, got {value}")
+    return value
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="mvrank", description="Rank conditions on the multiple-view matrix "
+                                "(Ma, Huang, Vidal, Košecká, Sastry, IJCV 2004).")
+    sub = p.add_subparsers(dest="command", required=True)
+    c = sub.add_parser("check", help="rank of M for scene files, against Theorem 1's bounds",
+                       description="Build M (eq. 50) for each scene's pattern and decide its rank: exactly for "
+                                   "exact scenes, in float64 (with singular values and tolerance) otherwise.")
+    c.add_argument("scenes", nargs="+", metavar="SCENE", help="scene file(s), format mvrank-scene/1")
+    c.add_argument("--json", action="store_true", help="print the report as JSON (one object, or a list)")
+    prec = c.add_mutually_exclusive_group()
+    prec.add_argument("--dps", type=_positive, help="decide with mpmath at this many digits instead")
+    prec.add_argument("--float", action="store_true", help="decide in float64 even for exact scenes")
+    c.set_defaults(run=_cmd_check)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    return args.run(args)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

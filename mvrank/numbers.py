@@ -1,0 +1,97 @@
+"""Exact parsing of the numbers a scene file may hold (DESIGN.md, "Numbers").
+
+A number is one of
+- a JSON integer → exact rational;
+- a string ``"-3/7"``, ``"0.125"``, ``"1e-30"``, ``"-2.5E+3"`` → exact rational, read by a regular
+  expression (never by ``eval``/``sympify``/``parse_expr``);
+- a JSON float → an inexact number (a Python float), which makes the whole scene inexact.
+
+Limits keep a hostile file from costing unbounded time or memory: integers and number strings of at
+most `MAX_DIGITS` digits, decimal exponents of magnitude at most `MAX_EXPONENT`.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+
+import flint
+
+MAX_DIGITS = 1000
+MAX_EXPONENT = 1000
+
+_RATIONAL = re.compile(r"^\s*([+-]?)(\d+)\s*/\s*(\d+)\s*$")
+_DECIMAL = re.compile(r"^\s*([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?\s*$")
+# JSON Schema pattern for number strings (the schema and this module must agree; tests check both)
+NUMBER_STRING_PATTERN = r"^\s*[+-]?(\d+\s*/\s*\d+|(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?)\s*$"
+
+
+@dataclass(frozen=True)
+class Inexact:
+    """A JSON float: kept as the float it denotes, marked inexact."""
+
+    value: float
+
+
+class NumberError(ValueError):
+    """The text is not a number mvrank reads; the message says why."""
+
+
+def _describe(value: object) -> str:
+    text = repr(value) if not isinstance(value, str) else '"' + value + '"'
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def parse_number(value: object) -> flint.fmpq | Inexact:
+    """Read one scene number exactly. Raises `NumberError` with a message fit for a field path."""
+    if isinstance(value, bool):
+        raise NumberError(f"expected a number, got {_describe(value)}")
+    if isinstance(value, int):
+        if len(str(abs(value))) > MAX_DIGITS:
+            raise NumberError(f"integer has more than {MAX_DIGITS} digits")
+        return flint.fmpq(value)
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            raise NumberError(f"expected a finite number, got {value!r}")
+        return Inexact(value)
+    if isinstance(value, str):
+        return _parse_string(value)
+    raise NumberError(f"expected a number, got {_describe(value)}")
+
+
+def _parse_string(text: str) -> flint.fmpq:
+    if len(text) > MAX_DIGITS + 20:
+        raise NumberError(f"number string longer than {MAX_DIGITS + 20} characters")
+    match = _RATIONAL.match(text)
+    if match:
+        sign, num, den = match.groups()
+        if int(den) == 0:
+            raise NumberError(f'division by zero in "{text}"')
+        q = flint.fmpq(int(num), int(den))
+        return -q if sign == "-" else q
+    match = _DECIMAL.match(text)
+    if match and (match.group(2) or match.group(3)):
+        sign, whole, frac, exp = match.groups()
+        frac = frac or ""
+        exponent = int(exp) if exp else 0
+        if abs(exponent) > MAX_EXPONENT:
+            raise NumberError(f"exponent {exponent} outside ±{MAX_EXPONENT}")
+        mantissa = int((whole or "0") + frac)
+        shift = exponent - len(frac)
+        q = flint.fmpq(mantissa * 10**shift) if shift >= 0 else flint.fmpq(mantissa, 10**-shift)
+        return -q if sign == "-" else q
+    raise NumberError(f"expected a number (integer, or a string like \"-3/7\", \"0.125\", \"1e-30\"), "
+                      f"got {_describe(text)}")
+
+
+def to_float(q: object) -> float:
+    """A float from an exact rational (or a float); large numerators and denominators are fine."""
+    if isinstance(q, flint.fmpq):
+        return int(q.p) / int(q.q)
+    return float(q)  # type: ignore[arg-type]
+
+
+def to_fraction_text(q: flint.fmpq) -> str:
+    """Exact text of a rational, ``"p/q"`` or ``"p"`` (the inverse of `parse_number` on strings)."""
+    return str(q.p) if q.q == 1 else f"{q.p}/{q.q}"

@@ -1,0 +1,410 @@
+"""Scene files (format ``mvrank-scene/1``): JSON read as data, checked by the shipped JSON Schema.
+
+The way through: file → `load_scene` → `Scene` → `Scene.matrix()` (eq. 50) → verdict → report.
+
+A scene holds m cameras (each as ``{R, T}``, a general ``{P}`` or ``{cayley, T}``), per view the image
+points x and line coimages l by name, the pattern (``D1`` is ``"point:NAME"`` or ``"line:NAME"`` of
+view 1; ``rows[k]`` lists the features of view k+2 stacked into D_{k+2}^⊥; ``[]`` omits the view, as for
+an occlusion, Remark 2), an optional plane π (eq. 53), optional ground truth by feature name and an
+optional expected result. Cameras are brought to the frame Π₁ = [I, 0] (eq. 15); the plane and the
+ground truth are carried into that frame with them. Numbers are read by `mvrank.numbers` — nothing
+is ever evaluated. Every problem raises `InputError` naming the field path.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import jsonschema
+
+from mvrank.errors import InputError, field_path
+from mvrank.features import Line3, project_point
+from mvrank.geometry import Camera, Frame, NormalizationError, cayley_rotation, normalize_cameras
+from mvrank.linalg import Matrix, Scalar, Vector, cross, det3, dot
+from mvrank.matrix import Feature, Pattern, multiple_view_matrix, pattern_of
+from mvrank.numbers import MAX_DIGITS, Inexact, NumberError, parse_number, to_float
+
+FORMAT = "mvrank-scene/1"
+MAX_FILE_BYTES = 50 * 2**20
+MAX_DEPTH = 32
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A checked scene, cameras already in the reference frame of view 1."""
+
+    name: str
+    exact: bool
+    cameras: list[Camera]  # Π_1 = [I, 0], Π_2 = [R_2, T_2], … (eq. 15)
+    frame: Frame  # how the given cameras were brought there
+    d1: Feature
+    rows: list[list[Feature]]
+    plane: Vector | None
+    ground_truth_points: dict[str, Vector] = field(default_factory=dict)
+    ground_truth_lines: dict[str, Line3] = field(default_factory=dict)
+    views: list[dict[str, dict[str, Vector]]] = field(default_factory=list)
+    expect: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def m(self) -> int:
+        return len(self.cameras)
+
+    @property
+    def pattern(self) -> Pattern:
+        return pattern_of(self.d1, self.rows, self.plane is not None)
+
+    def matrix(self) -> Matrix:
+        """M of eq. (50) (with the plane row 53 if the scene has a plane)."""
+        return multiple_view_matrix(self.d1, self.rows, self.cameras[1:], self.plane)
+
+    def ground_truth_mismatches(self) -> list[str]:
+        """Features that are not images of the ground truth of the same name (exact scenes only).
+
+        A point image x_i must be parallel to Π_i X (eq. 8); a coimage l_i must satisfy
+        l_iᵀ Π_i A = l_iᵀ Π_i B = 0 for the two points spanning the line (eq. 9).
+        """
+        bad = []
+        for i, (cam, view) in enumerate(zip(self.cameras, self.views, strict=True)):
+            for name, x in view.get("points", {}).items():
+                X = self.ground_truth_points.get(name)
+                if X is not None and any(c != 0 for c in cross(x, project_point(cam, X))):
+                    bad.append(f"views[{i}].points.{name}")
+            for name, l in view.get("lines", {}).items():
+                L = self.ground_truth_lines.get(name)
+                if L is not None and (dot(l, project_point(cam, L.A)) != 0 or dot(l, project_point(cam, L.B)) != 0):
+                    bad.append(f"views[{i}].lines.{name}")
+        return bad
+
+
+# --- reading the file ---------------------------------------------------------------------------------
+
+
+class _Rejected:
+    """Stands in for a JSON token mvrank refuses (NaN, ±Infinity, overflow, huge integers)."""
+
+    def __init__(self, text: str, why: str) -> None:
+        self.text, self.why = text, why
+
+    def __repr__(self) -> str:
+        return self.text
+
+
+def _parse_int(text: str) -> int | _Rejected:
+    digits = len(text.lstrip("-"))
+    if digits > MAX_DIGITS:
+        return _Rejected(f"<integer of {digits} digits>", f"integer has {digits} digits, more than {MAX_DIGITS}")
+    return int(text)
+
+
+def _parse_float(text: str) -> float | _Rejected:
+    value = float(text)
+    if not math.isfinite(value):
+        return _Rejected(text, f"{text} overflows a float; write it as an exact string such as \"{text}\"")
+    return value
+
+
+def _parse_constant(text: str) -> _Rejected:
+    return _Rejected(text, f"{text} is not a finite number")
+
+
+def read_json(path: str | Path) -> Any:
+    """Read a JSON file as data, refusing NaN/Infinity, huge integers, deep nesting and oversize files."""
+    p = Path(path)
+    try:
+        size = p.stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise InputError("file", f"{size} bytes, more than the limit of {MAX_FILE_BYTES}")
+        raw = p.read_bytes()
+    except OSError as exc:
+        raise InputError("file", f"cannot read {str(path)!r}: {exc.strerror or exc}") from None
+    return parse_json_text(raw)
+
+
+def parse_json_text(raw: bytes | str) -> Any:
+    if isinstance(raw, bytes):
+        try:
+            raw = raw.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise InputError("file", f"not UTF-8 text (byte {exc.start})") from None
+    if not raw.strip():
+        raise InputError("file", "empty file, expected a JSON object")
+    depth = _nesting_depth(raw)
+    if depth > MAX_DEPTH:
+        raise InputError("file", f"JSON nested {depth} levels deep, more than the limit of {MAX_DEPTH}")
+    try:
+        return json.loads(raw, parse_int=_parse_int, parse_float=_parse_float, parse_constant=_parse_constant)
+    except json.JSONDecodeError as exc:
+        raise InputError("file", f"invalid JSON at line {exc.lineno} column {exc.colno}: {exc.msg}") from None
+
+
+def _nesting_depth(text: str) -> int:
+    """Bracket depth outside strings (checked before parsing so that no parser recursion can blow up)."""
+    depth = deepest = 0
+    in_string = escaped = False
+    for ch in text:
+        if in_string:
+            if escaped:
+                escaped = False
+            elif ch == "\\":
+                escaped = True
+            elif ch == '"':
+                in_string = False
+        elif ch == '"':
+            in_string = True
+        elif ch in "[{":
+            depth += 1
+            deepest = max(deepest, depth)
+        elif ch in "]}":
+            depth -= 1
+    return deepest
+
+
+# --- schema -------------------------------------------------------------------------------------------
+
+_VALIDATOR: jsonschema.protocols.Validator | None = None
+
+
+def schema() -> dict[str, Any]:
+    """The JSON Schema of ``mvrank-scene/1`` shipped in the package."""
+    return json.loads(resources.files("mvrank").joinpath("scene.schema.json").read_text("utf-8"))
+
+
+def _validator() -> jsonschema.protocols.Validator:
+    global _VALIDATOR
+    if _VALIDATOR is None:
+        s = schema()
+        cls = jsonschema.validators.validator_for(s)
+        cls.check_schema(s)
+        _VALIDATOR = cls(s)
+    return _VALIDATOR
+
+
+def _json_type(value: Any) -> str:
+    if isinstance(value, _Rejected):
+        return repr(value)
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "a boolean"
+    if isinstance(value, int | float):
+        return "a number"
+    if isinstance(value, str):
+        return "a string"
+    return "an array" if isinstance(value, list) else "an object"
+
+
+def _show(value: Any) -> str:
+    if isinstance(value, str):
+        text = json.dumps(value, ensure_ascii=False)
+    elif isinstance(value, list | dict):
+        text = _json_type(value)
+    else:
+        text = repr(value) if not isinstance(value, bool) else json.dumps(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _schema_message(error: jsonschema.ValidationError) -> tuple[str, str]:
+    path = field_path(error.absolute_path)
+    inst = error.instance
+    if isinstance(inst, _Rejected):
+        return path, inst.why
+    sch = error.schema if isinstance(error.schema, dict) else {}
+    v = error.validator
+    if v == "required":
+        missing = [k for k in error.validator_value if k not in inst]
+        return path, f'missing required field "{missing[0]}"'
+    if v == "additionalProperties":
+        known = set(sch.get("properties", {}))
+        extra = [k for k in inst if k not in known]
+        return path, f'unknown field "{extra[0]}"'
+    if v == "propertyNames":
+        bad = [k for k in inst if not _validator().evolve(schema=error.validator_value).is_valid(k)]
+        return field_path([*error.absolute_path, bad[0]]), (
+            "feature name must be 1-64 letters, digits, '_', '.' or '-'")
+    if v == "const":
+        return path, f"expected {json.dumps(error.validator_value)}, got {_show(inst)}"
+    if v == "enum":
+        return path, f"expected one of {', '.join(map(json.dumps, error.validator_value))}, got {_show(inst)}"
+    if "x-expected" in sch:
+        return path, f"expected {sch['x-expected']}, got {_show(inst)}"
+    if v == "type":
+        names = {"object": "an object", "array": "an array", "string": "a string", "integer": "an integer"}
+        return path, f"expected {names.get(error.validator_value, error.validator_value)}, got {_json_type(inst)}"
+    if v in ("minItems", "maxItems"):
+        lo, hi = sch.get("minItems"), sch.get("maxItems")
+        want = f"{lo}" if lo == hi else (f"at least {lo}" if v == "minItems" else f"at most {hi}")
+        return path, f"expected {want} entries, got {len(inst)}"
+    if v == "maxLength":
+        return path, f"string longer than {error.validator_value} characters"
+    if v == "minimum":
+        return path, f"expected a number ≥ {error.validator_value}, got {_show(inst)}"
+    return path, error.message
+
+
+def validate(obj: Any) -> None:
+    """Check `obj` against the schema; the first problem (in document order) raises `InputError`."""
+    if not isinstance(obj, dict):
+        raise InputError("scene", f"expected a JSON object, got {_json_type(obj)}")
+    if "format" not in obj:
+        raise InputError("format", f'missing; expected "{FORMAT}"')
+    if obj["format"] != FORMAT:
+        raise InputError("format", f'expected "{FORMAT}", got {_show(obj["format"])}')
+    error = next(iter(_validator().iter_errors(obj)), None)
+    if error is not None:
+        raise InputError(*_schema_message(error))
+
+
+# --- from checked JSON to a Scene ---------------------------------------------------------------------
+
+
+class _Reader:
+    """Turns numbers into exact rationals (or floats, remembering that the scene is inexact)."""
+
+    def __init__(self) -> None:
+        self.inexact = False
+
+    def number(self, value: Any, path: str) -> Scalar:
+        try:
+            q = parse_number(value)
+        except NumberError as exc:
+            raise InputError(path, str(exc)) from None
+        if isinstance(q, Inexact):
+            self.inexact = True
+            return q.value
+        return q
+
+    def vector(self, values: Sequence[Any], path: str, nonzero: str | None = None) -> Vector:
+        v = [self.number(x, f"{path}[{i}]") for i, x in enumerate(values)]
+        if nonzero and all(c == 0 for c in v):
+            raise InputError(path, f"zero vector: {nonzero}")
+        return v
+
+    def matrix(self, rows: Sequence[Sequence[Any]], path: str) -> Matrix:
+        return [self.vector(r, f"{path}[{i}]") for i, r in enumerate(rows)]
+
+
+def _camera(reader: _Reader, cam: dict[str, Any], path: str) -> Camera:
+    keys = sorted(cam)
+    if keys == ["R", "T"]:
+        R = reader.matrix(cam["R"], f"{path}.R")
+        if det3(R) == 0:
+            raise InputError(f"{path}.R", "singular matrix; R_i must be invertible (footnote 6)")
+        return Camera(R, reader.vector(cam["T"], f"{path}.T"))
+    if keys == ["T", "cayley"]:
+        s = reader.vector(cam["cayley"], f"{path}.cayley")
+        return Camera(cayley_rotation(s), reader.vector(cam["T"], f"{path}.T"))
+    if keys == ["P"]:
+        return Camera.from_P(reader.matrix(cam["P"], f"{path}.P"))
+    given = ", ".join(keys) if keys else "nothing"
+    raise InputError(path, f"give exactly one of {{R, T}}, {{P}} or {{cayley, T}}; got {given}")
+
+
+def _floats(cams: list[Camera]) -> list[Camera]:
+    return [Camera([[to_float(e) for e in r] for r in c.R], [to_float(t) for t in c.T]) for c in cams]
+
+
+def _homogeneous(X: Vector) -> Vector:
+    return X if len(X) == 4 else [*X, X[0] ** 0 if not isinstance(X[0], float) else 1.0]
+
+
+def build_scene(obj: Any) -> Scene:
+    """Validate `obj` (parsed JSON) and build the `Scene`; raises `InputError` on the first problem."""
+    validate(obj)
+    reader = _Reader()
+    m = len(obj["cameras"])
+    if len(obj["views"]) != m:
+        raise InputError("views", f"{len(obj['views'])} views but {m} cameras; give one view per camera")
+    rows_json = obj["pattern"]["rows"]
+    if len(rows_json) != m - 1:
+        raise InputError("pattern.rows", f"{len(rows_json)} row groups but {m} views; give one list for "
+                                         f"each of views 2..{m} ([] omits a view)")
+    cams = [_camera(reader, c, f"cameras[{i}]") for i, c in enumerate(obj["cameras"])]
+    views: list[dict[str, dict[str, Vector]]] = []
+    for i, view in enumerate(obj["views"]):
+        views.append({
+            kind: {name: reader.vector(vec, f"views[{i}].{kind}.{name}",
+                                       nonzero="an image point x must be nonzero (eq. 8)" if kind == "points"
+                                       else "a coimage l must be nonzero (eq. 9)")
+                   for name, vec in view.get(kind, {}).items()}
+            for kind in ("points", "lines")})
+    plane = None
+    if "plane" in obj:
+        plane = reader.vector(obj["plane"], "plane", nonzero="a plane π must be nonzero (eq. 42)")
+    gt = obj.get("ground_truth", {})
+    gt_points = {n: _homogeneous(reader.vector(X, f"ground_truth.points.{n}", nonzero="not a point"))
+                 for n, X in gt.get("points", {}).items()}
+    gt_lines = {}
+    for n, pair in gt.get("lines", {}).items():
+        A, B = (_homogeneous(reader.vector(X, f"ground_truth.lines.{n}[{k}]", nonzero="not a point"))
+                for k, X in enumerate(pair))
+        gt_lines[n] = Line3(A, B)
+
+    if reader.inexact:  # one float makes the whole scene inexact: compute in float64
+        cams = _floats(cams)
+        views = [{k: {n: [to_float(c) for c in v] for n, v in d.items()} for k, d in vw.items()} for vw in views]
+        plane = None if plane is None else [to_float(c) for c in plane]
+    try:
+        normalized, frame = normalize_cameras(cams)
+    except NormalizationError:
+        raise InputError("cameras[0]", "the first camera's 3×4 matrix has rank < 3, so it cannot be "
+                                       "brought to [I, 0] (eq. 15)") from None
+    for i, cam in enumerate(normalized[1:], start=1):
+        if _singular(cam.R, reader.inexact):
+            raise InputError(f"cameras[{i}]", "in the frame of camera 1 its R_i (first 3×3 block) is singular: "
+                                              "its centre is at infinity there; the paper needs invertible R_i "
+                                              "(footnote 6)")
+    if plane is not None:
+        plane = frame.plane(plane)
+        if all(c == 0 for c in plane):
+            raise InputError("plane", "zero vector after the change of frame")
+    gt_points = {n: frame.point(X) for n, X in gt_points.items()}
+    gt_lines = {n: Line3(frame.point(L.A), frame.point(L.B)) for n, L in gt_lines.items()}
+
+    d1 = _feature(views, obj["pattern"]["D1"], 0, "pattern.D1")
+    rows = []
+    for k, refs in enumerate(rows_json):
+        seen = set()
+        group = []
+        for j, ref in enumerate(refs):
+            if ref in seen:
+                raise InputError(f"pattern.rows[{k}][{j}]", f'"{ref}" appears twice in the stack of view {k + 2}')
+            seen.add(ref)
+            group.append(_feature(views, ref, k + 1, f"pattern.rows[{k}][{j}]"))
+        rows.append(group)
+    if not any(rows):
+        raise InputError("pattern.rows", "every view 2..m is omitted, so M would have no rows")
+    return Scene(name=obj.get("name", ""), exact=not reader.inexact, cameras=normalized, frame=frame, d1=d1,
+                 rows=rows, plane=plane, ground_truth_points=gt_points, ground_truth_lines=gt_lines,
+                 views=views, expect=obj.get("expect", {}))
+
+
+def _singular(R: Matrix, inexact: bool) -> bool:
+    d = det3(R)
+    if not inexact:
+        return d == 0
+    scale = max(abs(e) for row in R for e in row)
+    return abs(d) <= 1e-12 * scale**3
+
+
+def _feature(views: list[dict[str, dict[str, Vector]]], ref: str, view: int, path: str) -> Feature:
+    kind, name = ref.split(":", 1)
+    table = views[view]["points" if kind == "point" else "lines"]
+    if name not in table:
+        have = sorted(f"{'point' if k == 'points' else 'line'}:{n}" for k, d in views[view].items() for n in d)
+        raise InputError(path, f'"{ref}" is not a feature of view {view + 1} (views[{view}] has '
+                               f"{', '.join(have) if have else 'no features'})")
+    return Feature(kind, table[name])  # type: ignore[arg-type]
+
+
+def load_scene(path: str | Path) -> Scene:
+    """Read, validate and build a scene file."""
+    return build_scene(read_json(path))
+
+
+__all__ = ["FORMAT", "Scene", "build_scene", "load_scene", "read_json", "schema", "validate"]

@@ -1,0 +1,1 @@
+"""Numeric rank verdicts."""

@@ -1,0 +1,1 @@
+"""Machine-checked certificates, one module per statement id."""
