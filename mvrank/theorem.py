@@ -90,9 +90,10 @@ def reading(pattern: Pattern, rank: int) -> str:
         return prefix + ("M_pl = 0: every line's preimage plane contains o_1 and the ray of x_1, so the "
                          "point is determined only up to that ray (Lemma 4; Section 5.1, case (b))")
     if name == "M_lp" and rank == 1:
-        return prefix + ("rank(M_lp) = 1: in the paper's reading, all camera centres lie on the plane "
-                         "through o_1 with normal l_1 and the R_i⁻¹x_i are parallel and orthogonal to l_1 "
-                         "(Section 5.2, case (b), Fig. 10)")
+        return prefix + ("rank(M_lp) = 1: the point-line incidence is lost (Section 5.2, case (b), Fig. 10). "
+                         "Note: the paper's reading (centres on the plane through o_1 normal to l_1, R_i⁻¹x_i "
+                         "parallel and orthogonal to l_1) is not sufficient for rank 1; mvrank's test table has "
+                         "a rank-2 witness")
     if case is CASE_51:
         return prefix + ("rank 1 in case (51): a degenerate configuration in which the point-line incidence "
                          "no longer holds (Section 5.2, case (b))")

@@ -1,0 +1,82 @@
+"""Symbols for a fully (or partly) symbolic M, with the names used everywhere in mvrank.
+
+Names: image point of view i: ``x{i}_1, x{i}_2, x{i}_3``; line coimage: ``l{i}_1 …`` (the k-th extra line of a
+view, k ≥ 2, is ``l{i}k{k}_1 …``); camera i ≥ 2: ``R{i}_11 … R{i}_33``, ``T{i}_1 … T{i}_3``; plane:
+``pi1_1, pi1_2, pi1_3`` (π¹) and ``pi2`` (π²). View 1 is the reference Π₁ = [I, 0] (eq. 15).
+
+`symbolic_inputs(pattern, make)` returns the features, motions and plane of eq. (50) with each symbol
+made by `make(name)`; with `sympy.Symbol` they are sympy expressions, with a python-flint context's
+generators they are `fmpq_mpoly`. Either way `mvrank.matrix.multiple_view_matrix` — the one definition
+of M — builds the matrix.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import flint
+import sympy
+
+from mvrank.geometry import Camera
+from mvrank.linalg import Matrix
+from mvrank.matrix import Feature, Pattern, multiple_view_matrix
+
+
+def feature_name(kind: str, view: int, k: int = 1) -> str:
+    """Base name of the k-th feature of `kind` in `view` (1-based): ``x2``, ``l3``, ``l3k2``."""
+    base = "x" if kind == "point" else "l"
+    return f"{base}{view}" if k == 1 else f"{base}{view}k{k}"
+
+
+def symbol_names(pattern: Pattern) -> list[str]:
+    """Every symbol a pattern's M uses, in a fixed order (view by view: features, then R, T; plane last)."""
+    names = [f"{feature_name(pattern.d1, 1)}_{c}" for c in (1, 2, 3)]
+    for i, kinds in enumerate(pattern.rows, start=2):
+        if not kinds:
+            continue
+        counts: dict[str, int] = {}
+        for kind in kinds:
+            counts[kind] = counts.get(kind, 0) + 1
+            names += [f"{feature_name(kind, i, counts[kind])}_{c}" for c in (1, 2, 3)]
+        names += [f"R{i}_{r}{c}" for r in (1, 2, 3) for c in (1, 2, 3)] + [f"T{i}_{r}" for r in (1, 2, 3)]
+    if pattern.plane:
+        names += ["pi1_1", "pi1_2", "pi1_3", "pi2"]
+    return names
+
+
+def symbolic_inputs(pattern: Pattern, make: Callable[[str], Any]):
+    """(d1, rows, motions, plane) for `multiple_view_matrix`, every entry a symbol made by `make`."""
+
+    def vec(base: str) -> list:
+        return [make(f"{base}_{c}") for c in (1, 2, 3)]
+
+    d1 = Feature(pattern.d1, vec(feature_name(pattern.d1, 1)))
+    rows, motions = [], []
+    for i, kinds in enumerate(pattern.rows, start=2):
+        counts: dict[str, int] = {}
+        group = []
+        for kind in kinds:
+            counts[kind] = counts.get(kind, 0) + 1
+            group.append(Feature(kind, vec(feature_name(kind, i, counts[kind]))))
+        rows.append(group)
+        if kinds:
+            R = [[make(f"R{i}_{r}{c}") for c in (1, 2, 3)] for r in (1, 2, 3)]
+            motions.append(Camera(R, [make(f"T{i}_{r}") for r in (1, 2, 3)]))
+        else:
+            motions.append(Camera([[0] * 3] * 3, [0] * 3))  # occluded view: no rows, camera unused
+    plane = [make("pi1_1"), make("pi1_2"), make("pi1_3"), make("pi2")] if pattern.plane else None
+    return d1, rows, motions, plane
+
+
+def sympy_matrix(pattern: Pattern) -> sympy.Matrix:
+    """M (eq. 50) of `pattern` with every entry of images, cameras and plane a sympy symbol."""
+    return sympy.Matrix(multiple_view_matrix(*symbolic_inputs(pattern, sympy.Symbol)))
+
+
+def flint_matrix(pattern: Pattern) -> tuple[Matrix, flint.fmpq_mpoly_ctx]:
+    """M (eq. 50) of `pattern` over python-flint `fmpq_mpoly`, with its polynomial context."""
+    names = symbol_names(pattern)
+    ctx = flint.fmpq_mpoly_ctx.get(tuple(names), "degrevlex")
+    gens = dict(zip(names, ctx.gens(), strict=True))
+    return multiple_view_matrix(*symbolic_inputs(pattern, gens.__getitem__)), ctx
