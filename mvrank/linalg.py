@@ -30,7 +30,10 @@ def matmul(a: Sequence[Sequence[Scalar]], b: Sequence[Sequence[Scalar]]) -> Matr
 
 
 def matvec(a: Sequence[Sequence[Scalar]], v: Sequence[Scalar]) -> Vector:
-    """`a` @ `v` for a flat vector `v`."""
+    """`a` @ `v` for a flat vector `v` (unrolled for length 3, the hot path of eq. 50)."""
+    if len(v) == 3:
+        v0, v1, v2 = v
+        return [r[0] * v0 + r[1] * v1 + r[2] * v2 for r in a]
     return [_dot(row, v) for row in a]
 
 

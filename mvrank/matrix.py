@@ -80,26 +80,39 @@ def d_perp_block(features: Sequence[Feature]) -> Matrix:
     return rows
 
 
+def _d_perp_times(features: Sequence[Feature], cols: Sequence[Vector]) -> Matrix:
+    """D^⊥ [c_1 … c_k] without forming x̂: x̂ c = x × c, l ᵀc = l · c (the same products, fewer operations)."""
+    rows: Matrix = []
+    for f in features:
+        v = f.vector
+        a, b, c = v
+        if f.kind == "point":  # the three rows of x̂ [c_1 … c_k]
+            rows.append([b * w[2] - c * w[1] for w in cols])
+            rows.append([c * w[0] - a * w[2] for w in cols])
+            rows.append([a * w[1] - b * w[0] for w in cols])
+        else:
+            rows.append([a * w[0] + b * w[1] + c * w[2] for w in cols])
+    return rows
+
+
 def multiple_view_matrix(d1: Feature, rows: Sequence[Sequence[Feature]], motions: Sequence[Camera],
                          plane: Sequence[Scalar] | None = None) -> Matrix:
     """M of eq. (50); with `plane` = π = [π¹, π²] the row [π¹ D_1, π²] of eq. (53) is appended.
 
     `rows[k]` are the features of view k+2 forming D_{k+2}^⊥ and `motions[k]` = (R_{k+2}, T_{k+2}).
+    Each view's block is D_i^⊥ [R_i D_1, T_i], computed column by column.
     """
     if len(rows) != len(motions):
         raise ValueError(f"multiple_view_matrix: {len(rows)} row groups but {len(motions)} motions")
-    D1 = d1_block(d1)
+    d1_cols = [list(c) for c in zip(*d1_block(d1), strict=True)]
     M: Matrix = []
     for features, cam in zip(rows, motions, strict=True):
         if not features:
             continue  # occluded in this view: its rows are omitted (Remark 2)
-        Dp = d_perp_block(features)
-        left = matmul(Dp, matmul(cam.R, D1))
-        right = matvec(Dp, cam.T)
-        M.extend(lrow + [t] for lrow, t in zip(left, right, strict=True))
+        M.extend(_d_perp_times(features, [*(matvec(cam.R, c) for c in d1_cols), cam.T]))
     if plane is not None:
-        pi1, pi2 = list(plane[:3]), plane[3]
-        M.append(matmul([pi1], D1)[0] + [pi2])
+        pi1 = list(plane[:3])
+        M.append([pi1[0] * c[0] + pi1[1] * c[1] + pi1[2] * c[2] for c in d1_cols] + [plane[3]])
     return M
 
 

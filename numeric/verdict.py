@@ -11,10 +11,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from mvrank.numeric.rank import RankEvidence, exact_evidence, float_rank, mpmath_rank
-
 from mvrank.linalg import Matrix
 from mvrank.matrix import Pattern
+from mvrank.numeric.rank import RankEvidence, exact_evidence, float_rank, mpmath_rank
 from mvrank.theorem import instance_equation, instance_name, reading, theorem_case
 
 VERDICTS = ("holds", "violated", "degenerate", "undecided")

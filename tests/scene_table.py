@@ -8,11 +8,11 @@ from __future__ import annotations
 import random
 
 from flint import fmpq
-from mvrank.numeric import scenes
 
 from mvrank.geometry import Camera, cayley_rotation
 from mvrank.linalg import cross, dot, matvec
 from mvrank.matrix import line, point
+from mvrank.numeric import scenes
 
 
 def _centred(rng, centre):

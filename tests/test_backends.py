@@ -6,12 +6,12 @@ polynomials (M built over fmpq_mpoly, then evaluated at the scene) — all throu
 
 import pytest
 import sympy
-from mvrank.numeric.rank import exact_rank, float_rank, mpmath_rank, sympy_rank
-from mvrank.symbolic.symbols import flint_matrix, symbol_names, symbolic_inputs
 from scene_table import TABLE, build
 
 from mvrank.matrix import multiple_view_matrix, pattern_of
 from mvrank.numbers import to_float
+from mvrank.numeric.rank import exact_rank, float_rank, mpmath_rank, sympy_rank
+from mvrank.symbolic.symbols import flint_matrix, symbol_names, symbolic_inputs
 
 SEEDS = (0, 1, 2)
 

@@ -6,11 +6,11 @@ import pytest
 from flint import fmpq
 from hypothesis import given
 from hypothesis import strategies as st
-from mvrank.numeric import scenes
 
 from mvrank.features import Line3, incidence, meet, on_plane, plane_through, project_line, project_point
 from mvrank.geometry import Camera, cayley_rotation, hat, normalize_cameras, reference_frame, unhat
 from mvrank.linalg import cross, det3, identity, inverse, matmul, matvec, transpose
+from mvrank.numeric import scenes
 
 rationals = st.fractions(max_denominator=50, min_value=-20, max_value=20).map(
     lambda f: fmpq(f.numerator, f.denominator))

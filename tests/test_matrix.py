@@ -6,8 +6,6 @@ import numpy as np
 import pytest
 import sympy
 from flint import fmpq
-from mvrank.numeric import scenes
-from mvrank.numeric.rank import exact_rank
 
 from mvrank.geometry import Camera, hat
 from mvrank.linalg import cross, matmul, matvec
@@ -28,6 +26,8 @@ from mvrank.matrix import (
     pattern_of,
     point,
 )
+from mvrank.numeric import scenes
+from mvrank.numeric.rank import exact_rank
 
 
 def _sym(M):

@@ -12,12 +12,12 @@ import random
 from flint import fmpq
 from hypothesis import given
 from hypothesis import strategies as st
-from mvrank.numeric import scenes
-from mvrank.numeric.rank import exact_rank
 
 from mvrank.geometry import Camera, normalize_cameras
 from mvrank.linalg import inverse, matmul
 from mvrank.matrix import Feature, m_l, m_lp, m_p, multiple_view_matrix, n_p
+from mvrank.numeric import scenes
+from mvrank.numeric.rank import exact_rank
 
 seeds = st.integers(min_value=0, max_value=2**32 - 1)
 views = st.integers(min_value=2, max_value=8)
