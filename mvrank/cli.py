@@ -14,7 +14,7 @@ import sys
 from collections.abc import Sequence
 from typing import Any
 
-from mvrank.errors import InputError
+from mvrank.errors import InputError, MvrankError
 from mvrank.numbers import to_float
 from mvrank.numeric.verdict import verdict_for
 from mvrank.scene import Scene, load_scene
@@ -66,9 +66,14 @@ def _cmd_check(args: argparse.Namespace) -> int:
         print("\n".join(errors), file=sys.stderr)
         return 2
     reports = []
-    progress = _progress(scenes, "check")
-    for path, scene in progress:
-        reports.append({"file": path, **check_scene(scene, dps=args.dps, force_float=args.float)})
+    for path, scene in _progress(scenes, "check"):
+        try:
+            reports.append({"file": path, **check_scene(scene, dps=args.dps, force_float=args.float)})
+        except MvrankError as exc:  # e.g. float64 overflow in M: bad data, reported like bad input
+            errors.append(f"{path}: scene: {exc}")
+    if errors:
+        print("\n".join(errors), file=sys.stderr)
+        return 2
     if args.json:
         out: Any = reports[0] if len(reports) == 1 else reports
         print(json.dumps(out, indent=2, ensure_ascii=False))

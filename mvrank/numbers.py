@@ -12,6 +12,7 @@ most `MAX_DIGITS` digits, decimal exponents of magnitude at most `MAX_EXPONENT`.
 
 from __future__ import annotations
 
+import json
 import math
 import re
 from dataclasses import dataclass
@@ -21,10 +22,12 @@ import flint
 MAX_DIGITS = 1000
 MAX_EXPONENT = 1000
 
-_RATIONAL = re.compile(r"^\s*([+-]?)(\d+)\s*/\s*(\d+)\s*$")
-_DECIMAL = re.compile(r"^\s*([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?\s*$")
-# JSON Schema pattern for number strings (the schema and this module must agree; tests check both)
-NUMBER_STRING_PATTERN = r"^\s*[+-]?(\d+\s*/\s*\d+|(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?)\s*$"
+# ASCII digits and blanks only (Python's \d and \s would also take other scripts' digits and spaces).
+_RATIONAL = re.compile(r"[ ]*([+-]?)([0-9]+)[ ]*/[ ]*([0-9]+)[ ]*")
+_DECIMAL = re.compile(r"[ ]*([+-]?)([0-9]*)(?:\.([0-9]*))?(?:[eE]([+-]?[0-9]+))?[ ]*")
+# JSON Schema pattern for number strings (the schema and this module must agree; tests check both).
+# (?![\s\S]) ends the string in both ECMA-262 and Python regexes (Python's $ also matches before a final \n).
+NUMBER_STRING_PATTERN = r"^[ ]*[+-]?([0-9]+[ ]*/[ ]*[0-9]+|([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?)[ ]*(?![\s\S])"
 
 
 @dataclass(frozen=True)
@@ -38,15 +41,20 @@ class NumberError(ValueError):
     """The text is not a number mvrank reads; the message says why."""
 
 
-def _describe(value: object) -> str:
-    text = repr(value) if not isinstance(value, str) else '"' + value + '"'
+def describe(value: object) -> str:
+    """A short, one-line JSON rendering of a user's value for an error message."""
+    try:
+        text = json.dumps(value, ensure_ascii=False)
+    except (TypeError, ValueError):
+        text = repr(value)
+    text = text.replace("\n", "\\n").replace("\r", "\\r")
     return text if len(text) <= 60 else text[:57] + "..."
 
 
 def parse_number(value: object) -> flint.fmpq | Inexact:
     """Read one scene number exactly. Raises `NumberError` with a message fit for a field path."""
     if isinstance(value, bool):
-        raise NumberError(f"expected a number, got {_describe(value)}")
+        raise NumberError(f"expected a number, got {describe(value)}")
     if isinstance(value, int):
         if len(str(abs(value))) > MAX_DIGITS:
             raise NumberError(f"integer has more than {MAX_DIGITS} digits")
@@ -57,23 +65,25 @@ def parse_number(value: object) -> flint.fmpq | Inexact:
         return Inexact(value)
     if isinstance(value, str):
         return _parse_string(value)
-    raise NumberError(f"expected a number, got {_describe(value)}")
+    raise NumberError(f"expected a number, got {describe(value)}")
 
 
 def _parse_string(text: str) -> flint.fmpq:
-    if len(text) > MAX_DIGITS + 20:
-        raise NumberError(f"number string longer than {MAX_DIGITS + 20} characters")
-    match = _RATIONAL.match(text)
+    if len(text) > 2 * MAX_DIGITS + 20:
+        raise NumberError(f"number string longer than {2 * MAX_DIGITS + 20} characters")
+    match = _RATIONAL.fullmatch(text)
     if match:
         sign, num, den = match.groups()
+        _check_digits(num, den)
         if int(den) == 0:
             raise NumberError(f'division by zero in "{text}"')
         q = flint.fmpq(int(num), int(den))
         return -q if sign == "-" else q
-    match = _DECIMAL.match(text)
+    match = _DECIMAL.fullmatch(text)
     if match and (match.group(2) or match.group(3)):
         sign, whole, frac, exp = match.groups()
         frac = frac or ""
+        _check_digits(whole + frac, exp or "")
         exponent = int(exp) if exp else 0
         if abs(exponent) > MAX_EXPONENT:
             raise NumberError(f"exponent {exponent} outside ±{MAX_EXPONENT}")
@@ -82,11 +92,20 @@ def _parse_string(text: str) -> flint.fmpq:
         q = flint.fmpq(mantissa * 10**shift) if shift >= 0 else flint.fmpq(mantissa, 10**-shift)
         return -q if sign == "-" else q
     raise NumberError(f"expected a number (integer, or a string like \"-3/7\", \"0.125\", \"1e-30\"), "
-                      f"got {_describe(text)}")
+                      f"got {describe(text)}")
+
+
+def _check_digits(*parts: str) -> None:
+    for part in parts:
+        if len(part) > MAX_DIGITS:
+            raise NumberError(f"number string has a part of {len(part)} digits, more than {MAX_DIGITS}")
 
 
 def to_float(q: object) -> float:
-    """A float from an exact rational (or a float); large numerators and denominators are fine."""
+    """A float from an exact rational (or a float); large numerators and denominators are fine.
+
+    Raises `OverflowError` when |q| is beyond the float64 range.
+    """
     if isinstance(q, flint.fmpq):
         return int(q.p) / int(q.q)
     return float(q)  # type: ignore[arg-type]

@@ -28,7 +28,7 @@ from mvrank.features import Line3, project_point
 from mvrank.geometry import Camera, Frame, NormalizationError, cayley_rotation, normalize_cameras
 from mvrank.linalg import Matrix, Scalar, Vector, cross, det3, dot
 from mvrank.matrix import Feature, Pattern, multiple_view_matrix, pattern_of
-from mvrank.numbers import MAX_DIGITS, Inexact, NumberError, parse_number, to_float
+from mvrank.numbers import MAX_DIGITS, Inexact, NumberError, describe, parse_number, to_float
 
 FORMAT = "mvrank-scene/1"
 MAX_FILE_BYTES = 50 * 2**20
@@ -105,7 +105,8 @@ def _parse_int(text: str) -> int | _Rejected:
 def _parse_float(text: str) -> float | _Rejected:
     value = float(text)
     if not math.isfinite(value):
-        return _Rejected(text, f"{text} overflows a float; write it as an exact string such as \"{text}\"")
+        shown = text if len(text) <= 40 else text[:37] + "..."
+        return _Rejected(shown, f"the float {shown} overflows float64; write it as an exact number string")
     return value
 
 
@@ -200,13 +201,9 @@ def _json_type(value: Any) -> str:
 
 
 def _show(value: Any) -> str:
-    if isinstance(value, str):
-        text = json.dumps(value, ensure_ascii=False)
-    elif isinstance(value, list | dict):
-        text = _json_type(value)
-    else:
-        text = repr(value) if not isinstance(value, bool) else json.dumps(value)
-    return text if len(text) <= 60 else text[:57] + "..."
+    if isinstance(value, _Rejected):
+        return repr(value)
+    return _json_type(value) if isinstance(value, list | dict) else describe(value)
 
 
 def _schema_message(error: jsonschema.ValidationError) -> tuple[str, str]:
@@ -218,15 +215,11 @@ def _schema_message(error: jsonschema.ValidationError) -> tuple[str, str]:
     v = error.validator
     if v == "required":
         missing = [k for k in error.validator_value if k not in inst]
-        return path, f'missing required field "{missing[0]}"'
+        return path, f"missing required field {describe(missing[0])}"
     if v == "additionalProperties":
         known = set(sch.get("properties", {}))
         extra = [k for k in inst if k not in known]
-        return path, f'unknown field "{extra[0]}"'
-    if v == "propertyNames":
-        bad = [k for k in inst if not _validator().evolve(schema=error.validator_value).is_valid(k)]
-        return field_path([*error.absolute_path, bad[0]]), (
-            "feature name must be 1-64 letters, digits, '_', '.' or '-'")
+        return path, f"unknown field {describe(extra[0])}"
     if v == "const":
         return path, f"expected {json.dumps(error.validator_value)}, got {_show(inst)}"
     if v == "enum":
@@ -264,10 +257,10 @@ def validate(obj: Any) -> None:
 
 
 class _Reader:
-    """Turns numbers into exact rationals (or floats, remembering that the scene is inexact)."""
+    """Reads numbers exactly (rationals), or as floats when the scene holds any JSON float (`inexact`)."""
 
-    def __init__(self) -> None:
-        self.inexact = False
+    def __init__(self, inexact: bool) -> None:
+        self.inexact = inexact
 
     def number(self, value: Any, path: str) -> Scalar:
         try:
@@ -275,8 +268,13 @@ class _Reader:
         except NumberError as exc:
             raise InputError(path, str(exc)) from None
         if isinstance(q, Inexact):
-            self.inexact = True
             return q.value
+        if self.inexact:  # one float makes the whole scene inexact: compute in float64
+            try:
+                return to_float(q)
+            except OverflowError:
+                raise InputError(path, "beyond the float64 range, and this scene holds floats, so it is computed "
+                                       "in float64; write every number exactly") from None
         return q
 
     def vector(self, values: Sequence[Any], path: str, nonzero: str | None = None) -> Vector:
@@ -293,7 +291,7 @@ def _camera(reader: _Reader, cam: dict[str, Any], path: str) -> Camera:
     keys = sorted(cam)
     if keys == ["R", "T"]:
         R = reader.matrix(cam["R"], f"{path}.R")
-        if det3(R) == 0:
+        if _singular(R, reader.inexact):
             raise InputError(f"{path}.R", "singular matrix; R_i must be invertible (footnote 6)")
         return Camera(R, reader.vector(cam["T"], f"{path}.T"))
     if keys == ["T", "cayley"]:
@@ -305,8 +303,14 @@ def _camera(reader: _Reader, cam: dict[str, Any], path: str) -> Camera:
     raise InputError(path, f"give exactly one of {{R, T}}, {{P}} or {{cayley, T}}; got {given}")
 
 
-def _floats(cams: list[Camera]) -> list[Camera]:
-    return [Camera([[to_float(e) for e in r] for r in c.R], [to_float(t) for t in c.T]) for c in cams]
+def _has_float(value: Any) -> bool:
+    if isinstance(value, float):
+        return True
+    if isinstance(value, list):
+        return any(_has_float(v) for v in value)
+    if isinstance(value, dict):
+        return any(_has_float(v) for v in value.values())
+    return False
 
 
 def _homogeneous(X: Vector) -> Vector:
@@ -316,7 +320,7 @@ def _homogeneous(X: Vector) -> Vector:
 def build_scene(obj: Any) -> Scene:
     """Validate `obj` (parsed JSON) and build the `Scene`; raises `InputError` on the first problem."""
     validate(obj)
-    reader = _Reader()
+    reader = _Reader(inexact=_has_float([obj.get(k) for k in ("cameras", "views", "plane", "ground_truth")]))
     m = len(obj["cameras"])
     if len(obj["views"]) != m:
         raise InputError("views", f"{len(obj['views'])} views but {m} cameras; give one view per camera")
@@ -345,10 +349,6 @@ def build_scene(obj: Any) -> Scene:
                 for k, X in enumerate(pair))
         gt_lines[n] = Line3(A, B)
 
-    if reader.inexact:  # one float makes the whole scene inexact: compute in float64
-        cams = _floats(cams)
-        views = [{k: {n: [to_float(c) for c in v] for n, v in d.items()} for k, d in vw.items()} for vw in views]
-        plane = None if plane is None else [to_float(c) for c in plane]
     try:
         normalized, frame = normalize_cameras(cams)
     except NormalizationError:
@@ -373,7 +373,8 @@ def build_scene(obj: Any) -> Scene:
         group = []
         for j, ref in enumerate(refs):
             if ref in seen:
-                raise InputError(f"pattern.rows[{k}][{j}]", f'"{ref}" appears twice in the stack of view {k + 2}')
+                raise InputError(f"pattern.rows[{k}][{j}]",
+                                 f"{describe(ref)} appears twice in the stack of view {k + 2}")
             seen.add(ref)
             group.append(_feature(views, ref, k + 1, f"pattern.rows[{k}][{j}]"))
         rows.append(group)
@@ -385,11 +386,18 @@ def build_scene(obj: Any) -> Scene:
 
 
 def _singular(R: Matrix, inexact: bool) -> bool:
-    d = det3(R)
+    """det R = 0 exactly; for floats |det R| ≤ 1e-12 · ‖r₁‖‖r₂‖‖r₃‖ (Hadamard's bound), after scaling each row
+    by its largest entry so that no scale of the data overflows or underflows."""
     if not inexact:
-        return d == 0
-    scale = max(abs(e) for row in R for e in row)
-    return abs(d) <= 1e-12 * scale**3
+        return det3(R) == 0
+    rows = []
+    for row in R:
+        big = max(abs(e) for e in row)
+        if big == 0:
+            return True
+        rows.append([e / big for e in row])
+    bound = math.prod(math.sqrt(sum(e * e for e in row)) for row in rows)
+    return abs(det3(rows)) <= 1e-12 * bound
 
 
 def _feature(views: list[dict[str, dict[str, Vector]]], ref: str, view: int, path: str) -> Feature:
@@ -397,7 +405,7 @@ def _feature(views: list[dict[str, dict[str, Vector]]], ref: str, view: int, pat
     table = views[view]["points" if kind == "point" else "lines"]
     if name not in table:
         have = sorted(f"{'point' if k == 'points' else 'line'}:{n}" for k, d in views[view].items() for n in d)
-        raise InputError(path, f'"{ref}" is not a feature of view {view + 1} (views[{view}] has '
+        raise InputError(path, f"{describe(ref)} is not a feature of view {view + 1} (views[{view}] has "
                                f"{', '.join(have) if have else 'no features'})")
     return Feature(kind, table[name])  # type: ignore[arg-type]
 

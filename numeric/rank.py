@@ -23,9 +23,15 @@ import mpmath
 import numpy as np
 import sympy
 
+from mvrank.errors import MvrankError
 from mvrank.linalg import Matrix
 
 DEFAULT_MARGIN = 10.0
+
+
+class InexactOverflow(MvrankError):
+    """Float64 cannot hold the entries of M."""
+
 FLOAT_UNIT = 2.0**-53
 
 
@@ -97,6 +103,9 @@ def mpmath_rank(M: Matrix, dps: int = 50, margin: float = DEFAULT_MARGIN) -> Ran
 def float_rank(M: Matrix | np.ndarray, margin: float = DEFAULT_MARGIN) -> RankEvidence:
     """Rank from NumPy's double-precision singular values (None when undecided)."""
     A = np.asarray(M, dtype=float)
+    if not np.all(np.isfinite(A)):
+        raise InexactOverflow("M has entries beyond the float64 range (products of the scene's numbers overflow); "
+                              "write the numbers exactly or rescale them")
     rows, cols = A.shape
     sigmas = list(np.linalg.svd(A, compute_uv=False))
     delta = 4 * math.sqrt(rows * cols) * FLOAT_UNIT * float(np.linalg.norm(A))

@@ -9,6 +9,7 @@ on stdout; and the number-string pattern of the schema must agree with `mvrank.n
 from __future__ import annotations
 
 import copy
+import functools
 import json
 import re
 import subprocess
@@ -106,6 +107,10 @@ def _add_zero_plane(d: dict[str, Any]) -> Made:
     return d
 
 
+def _unwrap(entry: Any) -> Case:
+    return entry if isinstance(entry, Case) else entry.values[0]
+
+
 NUMBER_EXPECTED = 'expected a number (an integer, or a string like "-3/7", "0.125", "1e-30"), got '
 
 CASES: list[Any] = [
@@ -117,13 +122,20 @@ CASES: list[Any] = [
          re.compile(r"^not UTF-8 text \(byte \d+\)$")),
     Case("missing-file", lambda d: None, "file", re.compile(r"^cannot read '.*missing-file\.json': No such file")),
     Case("deep-nesting", _nested(100), "file", "JSON nested 101 levels deep, more than the limit of 32"),
+    Case("utf8-bom", lambda d: b"\xef\xbb\xbf" + json.dumps(d).encode(), "file",
+         "invalid JSON at line 1 column 1: Unexpected UTF-8 BOM"),
+    Case("oversize-file", lambda d: b" " * (50 * 2**20 + 1), "file",
+         f"{50 * 2**20 + 1} bytes, more than the limit of {50 * 2**20}"),
     # --- top level ---
     Case("top-level-array", lambda d: [d], "scene", "expected a JSON object, got an array"),
     Case("top-level-string", lambda d: '"mvrank-scene/1"', "scene", "expected a JSON object, got a string"),
+    Case("top-level-null", lambda d: "null", "scene", "expected a JSON object, got null"),
     Case("missing-format", deleting(("format",)), "format", 'missing; expected "mvrank-scene/1"'),
     Case("wrong-format-version", setting(("format",), "mvrank-scene/2"), "format",
          'expected "mvrank-scene/1", got "mvrank-scene/2"'),
     Case("unknown-top-level-field", setting(("colour",), "blue"), "scene", 'unknown field "colour"'),
+    Case("unknown-field-with-newline", setting(("colour\nred",), "blue"), "scene",
+                   'unknown field "colour\\nred"'),
     Case("missing-pattern", deleting(("pattern",)), "scene", 'missing required field "pattern"'),
     # --- shapes ---
     Case("R-two-rows", setting(("cameras", 0, "R"), [[1, 0, 0], [0, 1, 0]]), "cameras[0].R",
@@ -137,20 +149,28 @@ CASES: list[Any] = [
     Case("division-by-zero", setting(("cameras", 1, "T", 0), "1/0"), "cameras[1].T[0]",
          'division by zero in "1/0"'),
     Case("nan-literal", token(("cameras", 1, "T", 0), "NaN"), "cameras[1].T[0]", "NaN is not a finite number"),
-    Case("infinity-literal", token(("cameras", 1, "T", 0), "-Infinity"), "cameras[1].T[0]",
+    Case("infinity-literal", token(("cameras", 1, "T", 0), "Infinity"), "cameras[1].T[0]",
+         re.compile(r"^Infinity is not a finite number$")),
+    Case("minus-infinity-literal", token(("cameras", 1, "T", 0), "-Infinity"), "cameras[1].T[0]",
          "-Infinity is not a finite number"),
     Case("float-overflow", token(("cameras", 1, "T", 0), "1e999"), "cameras[1].T[0]",
-         re.compile(r'^1e999 overflows a float; write it as an exact string such as "1e999"$')),
+         re.compile(r"^the float 1e999 overflows float64; write it as an exact number string$")),
     Case("huge-integer", token(("cameras", 1, "T", 0), "7" * 2000), "cameras[1].T[0]",
          f"integer has 2000 digits, more than {MAX_DIGITS}"),
     Case("exponent-too-large", setting(("cameras", 1, "T", 0), "1e100000"), "cameras[1].T[0]",
          "exponent 100000 outside ±1000"),
     Case("boolean-as-number", setting(("cameras", 1, "T", 0), True), "cameras[1].T[0]", NUMBER_EXPECTED + "true"),
     Case("null-as-number", setting(("cameras", 2, "cayley", 1), None), "cameras[2].cayley[1]",
-         NUMBER_EXPECTED + "None"),
+                   NUMBER_EXPECTED + "null"),
     Case("number-in-R", setting(("cameras", 0, "R", 1, 0), "abc"), "cameras[0].R[1][0]", NUMBER_EXPECTED + '"abc"'),
     Case("long-number-string", setting(("cameras", 1, "T", 0), "1" * 1100), "cameras[1].T[0]",
-         re.compile(r"longer than 1020 characters")),
+                   "number string has a part of 1100 digits, more than 1000"),
+    Case("number-string-1010-digits", setting(("cameras", 1, "T", 0), "1" * 1010), "cameras[1].T[0]",
+                   "digits"),
+    Case("float-overflow-long-literal", token(("cameras", 1, "T", 0), "1" * 2000 + ".5"), "cameras[1].T[0]",
+                   re.compile(r"^(?=.{0,200}$).*overflows float64")),
+    Case("exact-too-big-for-float", setting(("cameras", 1, "T"), [1.0, 0, "1e400"]), "cameras[1].T[2]",
+                   "float"),
     # --- geometry ---
     Case("zero-image-point", setting(("views", 2, "points", "p"), [0, 0, "0/5"]), "views[2].points.p",
          "zero vector: an image point x must be nonzero (eq. 8)"),
@@ -158,6 +178,9 @@ CASES: list[Any] = [
          "zero vector: a coimage l must be nonzero (eq. 9)", "line-4view"),
     Case("singular-R", setting(("cameras", 0, "R"), [[1, 0, 0], [0, 1, 0], [0, 0, 0]]), "cameras[0].R",
          "singular matrix; R_i must be invertible (footnote 6)"),
+    Case("first-R-float-near-singular",
+                   setting(("cameras", 0, "R"), [[0.1, 0.2, 0.3], [0.4, 0.5, 0.6], [0.7, 0.8, 0.9]]),
+                   "cameras[0].R", "singular"),
     Case("zero-plane", _add_zero_plane, "plane", "zero vector: a plane π must be nonzero (eq. 42)"),
     Case("first-P-all-zero", setting(("cameras", 0), {"P": [[0] * 4] * 3}), "cameras[0]",
          "the first camera's 3×4 matrix has rank < 3, so it cannot be brought to [I, 0] (eq. 15)"),
@@ -187,7 +210,11 @@ CASES: list[Any] = [
     Case("all-views-omitted", setting(("pattern", "rows"), [[], [], []]), "pattern.rows",
          "every view 2..m is omitted, so M would have no rows"),
     Case("bad-feature-name", setting(("views", 1, "points"), {"p": [1, 2, 3], "p q": [1, 2, 3]}),
-         "views[1].points.p q", "feature name must be 1-64 letters, digits, '_', '.' or '-'"),
+         "views[1].points", """expected a feature name of 1-64 letters, digits, '_', '.' or '-', got "p q\""""),
+    Case("feature-name-trailing-newline", setting(("views", 1, "points", "p\n"), [1, 2, 3]),
+                   "views[1].points", "expected a feature name"),
+    Case("reference-trailing-newline", setting(("pattern", "rows", 1), ["point:p\n"]), "pattern.rows[1][0]",
+                   "expected a feature reference"),
     Case("unknown-camera-field", setting(("cameras", 1, "K"), [1, 0, 0]), "cameras[1]", 'unknown field "K"'),
     Case("expect-negative-rank", setting(("expect", "rank"), -1), "expect.rank", "expected a number ≥ 0, got -1"),
     Case("expect-bad-verdict", setting(("expect", "verdict"), "fine"), "expect.verdict",
@@ -226,8 +253,8 @@ def _assert_one_line(stderr: str, path: Path, case: Case) -> None:
     _assert_message(lines[0][len(prefix):], case.message)
 
 
-def _params(cases: list[Case]) -> list[Any]:
-    return [c if isinstance(c, type(pytest.param())) else pytest.param(c, id=c.id) for c in cases]
+def _params(cases: list[Any]) -> list[Any]:
+    return [pytest.param(c, id=c.id) if isinstance(c, Case) else c for c in cases]
 
 
 @pytest.mark.parametrize("case", _params(CASES))
@@ -241,7 +268,7 @@ def test_bad_scene_gives_one_line_and_status_2(case: Case, tmp_path: Path, capsy
 
 
 def test_case_ids_are_unique():
-    ids = [c.id for c in CASES]
+    ids = [_unwrap(c).id for c in CASES]
     assert len(ids) == len(set(ids))
 
 
@@ -256,20 +283,21 @@ def test_the_examples_used_are_valid(tmp_path: Path, capsys: pytest.CaptureFixtu
 
 # --- the same, as a real process -----------------------------------------------------------------------
 
-_BY_ID = {c.id: c for c in CASES}
+_BY_ID = {_unwrap(c).id: _unwrap(c) for c in CASES}
 SUBPROCESS_CASES = ["not-utf8", "nan-literal", "deep-nesting", "code-like-string", "pattern-missing-feature",
                     "missing-file"]
 
 
-def _command() -> list[str]:
+@functools.cache
+def _command() -> tuple[str, ...]:
     """``python -m mvrank.cli`` (it has a ``__main__`` guard); the console script is the fallback."""
     probe = subprocess.run([sys.executable, "-m", "mvrank.cli", "--help"], capture_output=True, text=True,
                            timeout=120)
     if probe.returncode == 0 and "check" in probe.stdout:
-        return [sys.executable, "-m", "mvrank.cli"]
+        return (sys.executable, "-m", "mvrank.cli")
     script = Path(sys.executable).with_name("mvrank")
     assert script.exists(), f"neither python -m mvrank.cli nor {script} works: {probe.stderr}"
-    return [str(script)]
+    return (str(script),)
 
 
 @pytest.mark.parametrize("case_id", SUBPROCESS_CASES)
@@ -281,6 +309,56 @@ def test_bad_scene_in_a_subprocess(case_id: str, tmp_path: Path):
     assert proc.returncode == 2
     assert proc.stdout == ""
     _assert_one_line(proc.stderr, path, case)
+
+
+def test_python_dash_m_runs_the_cli():
+    assert _command()[1:] == ("-m", "mvrank.cli"), "python -m mvrank.cli does not work; the console script is used"
+
+
+# --- accepted input must not crash either ----------------------------------------------------------------
+# Not bad input: scenes the schema accepts. They must give a report (or, at worst, one error line), never a
+# Python exception. `statuses` are the acceptable exit statuses.
+
+
+def _no_ground_truth(d: dict[str, Any]) -> dict[str, Any]:
+    d.pop("ground_truth", None)
+    return d
+
+
+def _float_overflow(d: dict[str, Any]) -> Made:
+    return _set(_no_ground_truth(d), ("cameras", 1, "T"), [1e308, 1e308, 1e308])
+
+
+CRASHES: list[Any] = [
+    pytest.param(setting(("cameras", 1, "T", 0), 1.0), {0}, id="float-scene-with-ground-truth"),
+    pytest.param(lambda d: _set(_no_ground_truth(d), ("cameras", 0, "R", 0, 0), 1.0), {0}, id="R-mixing-float-and-int"),
+    pytest.param(lambda d: _set(_no_ground_truth(d), ("cameras", 1, "cayley", 1), 0.0), {0},
+                 id="cayley-mixing-float-and-int"),
+    pytest.param(_float_overflow, {0, 1, 2}, id="float-overflow-in-M"),
+    pytest.param(lambda d: _set(_no_ground_truth(d), ("cameras", 0), {"P": [[1e200, 0, 0, 0], [0, 1e200, 0, 0],
+                                                                           [0, 0, 1e200, 0]]}), {0},
+                 id="float-camera-at-scale-1e200"),
+    pytest.param(lambda d: _set(_no_ground_truth(d), ("cameras", 1, "T"), [1e-200, 2e-200, 1e-200]), {0, 1},
+                 id="float-translation-at-scale-1e-200"),
+    pytest.param(lambda d: _set(d, ("cameras", 1, "T", 0), "1"), {0}, id="exact-control"),
+    pytest.param(lambda d: _set(_no_ground_truth(d), ("views", 1, "points", "p", 0), 3177.0), {0},
+                 id="float-control"),
+]
+
+
+@pytest.mark.parametrize(("make", "statuses"), CRASHES)
+def test_accepted_scene_does_not_crash(make: Callable[[dict[str, Any]], Made], statuses: set[int], tmp_path: Path,
+                                       capsys: pytest.CaptureFixture[str]):
+    path = tmp_path / "scene.json"
+    path.write_text(json.dumps(make(example("points-4view"))), "utf-8")
+    status = cli.main(["check", str(path)])
+    out, err = capsys.readouterr()
+    assert status in statuses
+    assert "Traceback" not in err
+    if status == 2:
+        assert out == "" and len(err.splitlines()) == 1
+    else:
+        assert "M_p" in out
 
 
 # --- several files: nothing half-written ---------------------------------------------------------------
@@ -321,7 +399,7 @@ def test_two_bad_files_give_one_line_each(tmp_path: Path, capsys: pytest.Capture
 # --- the schema's number strings and parse_number agree ------------------------------------------------
 
 _NUMBER_RE = re.compile(NUMBER_STRING_PATTERN)
-_LIMITS = ("division by zero", "exponent", "longer than")
+_LIMITS = ("division by zero", "exponent", "longer than", "digits")
 
 
 def _number_validator() -> jsonschema.protocols.Validator:
@@ -339,7 +417,7 @@ def test_schema_carries_the_same_number_pattern():
 
 def _check_agreement(text: str) -> None:
     matches = _NUMBER_RE.search(text) is not None
-    assert _NUMBER_SCHEMA.is_valid(text) == (matches and len(text) <= MAX_DIGITS + 20)
+    assert _NUMBER_SCHEMA.is_valid(text) == matches
     if matches:
         try:
             parse_number(text)
