@@ -90,6 +90,12 @@ def _progress(items: Sequence, what: str):
     return tqdm(items, desc=what, unit="scene", disable=None, leave=False, file=sys.stderr)
 
 
+def _cmd_derive(args: argparse.Namespace) -> int:
+    from mvrank.symbolic import derive_command  # sympy/flint polynomial machinery only when asked for
+
+    return derive_command.run(args)
+
+
 def _positive(text: str) -> int:
     try:
         value = int(text)
@@ -113,6 +119,25 @@ def parser() -> argparse.ArgumentParser:
     prec.add_argument("--dps", type=_positive, help="decide with mpmath at this many digits instead")
     prec.add_argument("--float", action="store_true", help="decide in float64 even for exact scenes")
     c.set_defaults(run=_cmd_check)
+
+    d = sub.add_parser("derive", help="constraint polynomials: minors of M for a family or a pattern",
+                       description="Derive a constraint family of the paper as minors of M (eqs. 51/52) with "
+                                   "symbolic images and cameras, and export it.")
+    d.add_argument("family", nargs="?", help="bilinear, trilinear, line-rotation, line-trilinear, point-line-line, "
+                   "homography-points, homography-lines, inclusion, coplanar, planar, four-view, minors")
+    d.add_argument("--views", type=int, metavar="M", help="number of views m (default: the family's smallest)")
+    d.add_argument("--pattern", help="D1/view2/…, e.g. l/x/x or x/l+l/l (for minors, planar, four-view)")
+    d.add_argument("--plane", action="store_true", help="append the plane row (53) to --pattern")
+    d.add_argument("--cameras-from", metavar="SCENE", help="fix the cameras to an exact scene's (images stay symbolic)")
+    d.add_argument("--format", default="text", choices=["text", "latex", "json", "srepr", "m2", "singular",
+                                                         "numpy", "c"])
+    d.add_argument("--out", metavar="FILE", help="write here (atomically) instead of standard output")
+    d.add_argument("--match", action="store_true", help="print the identities with the classical forms instead")
+    d.add_argument("--structure", action="store_true", help="print each minor's factorisation and multidegree")
+    d.add_argument("--summary", action="store_true", help="the multidegree/factorisation table of every family")
+    d.add_argument("--max-terms", type=int, default=20_000_000, metavar="N",
+                   help="refuse requests whose estimated size exceeds N terms (default 2e7)")
+    d.set_defaults(run=_cmd_derive)
     return p
 
 

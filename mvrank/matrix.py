@@ -47,6 +47,16 @@ def line(l: Sequence[Scalar]) -> Feature:
 
 
 @dataclass(frozen=True)
+class RowLabel:
+    """The origin of one row of M (see `Pattern.row_labels`)."""
+
+    view: int  # 2 … m, or 0 for the plane row
+    feature: int  # 1-based place in the stack D_view^⊥
+    kind: str  # "point", "line" or "plane"
+    row: int  # row of x̂ (0, 1, 2); 0 for a coimage or the plane
+
+
+@dataclass(frozen=True)
 class Pattern:
     """The shape of M: which D_1, and which features stack into each D_i^⊥ (i = 2 … m)."""
 
@@ -57,6 +67,49 @@ class Pattern:
     @property
     def views(self) -> int:
         return len(self.rows) + 1
+
+    @classmethod
+    def parse(cls, text: str, plane: bool = False) -> Pattern:
+        """Read ``D1/view2/view3/…``: ``x`` (point) or ``l`` (line) for D_1; for each view i ≥ 2 the stack of
+        D_i^⊥ as ``x``, ``l`` or several joined by ``+`` (``x+l+l``), ``-`` for an occluded view.
+
+        ``x/x/x`` is M_p for 3 views, ``l/x/x`` is M_lp, ``x/l+l/l+l`` two lines through the point in each view.
+        Raises `ValueError` naming the bad part.
+        """
+        names = {"x": "point", "l": "line"}
+        parts = text.strip().split("/")
+        if len(parts) < 2:
+            raise ValueError(f"pattern {text!r}: expected D1/view2[/view3…], e.g. x/x/x")
+        if parts[0] not in names:
+            raise ValueError(f"pattern {text!r}: D1 must be x or l, got {parts[0]!r}")
+        rows = []
+        for i, part in enumerate(parts[1:], start=2):
+            if part == "-":
+                rows.append(())
+                continue
+            items = part.split("+")
+            if not all(item in names for item in items):
+                raise ValueError(f"pattern {text!r}: view {i} must be x, l, '+'-joined x/l, or -, got {part!r}")
+            rows.append(tuple(names[item] for item in items))
+        if not any(rows):
+            raise ValueError(f"pattern {text!r}: every view 2..m is omitted")
+        return cls(names[parts[0]], tuple(rows), plane)
+
+    def text(self) -> str:
+        """The inverse of `parse`."""
+        short = {"point": "x", "line": "l"}
+        return "/".join([short[self.d1]] + ["+".join(short[k] for k in v) if v else "-" for v in self.rows])
+
+    def row_labels(self) -> list[RowLabel]:
+        """Where each row of M comes from: view i ≥ 2, the feature's place k in D_i^⊥, its kind and its row
+        within x̂_i (0, 1, 2) or 0 for lᵀ; the plane row (53) is view 0."""
+        labels = []
+        for view, kinds in enumerate(self.rows, start=2):
+            for k, kind in enumerate(kinds, start=1):
+                labels += [RowLabel(view, k, kind, r) for r in range(3 if kind == "point" else 1)]
+        if self.plane:
+            labels.append(RowLabel(0, 0, "plane", 0))
+        return labels
 
     def shape(self) -> tuple[int, int]:
         nrows = sum(3 if k == "point" else 1 for view in self.rows for k in view) + (1 if self.plane else 0)

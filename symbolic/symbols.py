@@ -45,6 +45,12 @@ def symbol_names(pattern: Pattern) -> list[str]:
     return names
 
 
+def symbolic_camera(view: int, make: Callable[[str], Any]) -> Camera:
+    """Π_i = [R_i, T_i] with entries ``R{i}_{rc}`` and ``T{i}_{r}`` made by `make`."""
+    R = [[make(f"R{view}_{r}{c}") for c in (1, 2, 3)] for r in (1, 2, 3)]
+    return Camera(R, [make(f"T{view}_{r}") for r in (1, 2, 3)])
+
+
 def symbolic_inputs(pattern: Pattern, make: Callable[[str], Any]):
     """(d1, rows, motions, plane) for `multiple_view_matrix`, every entry a symbol made by `make`."""
 
@@ -60,11 +66,8 @@ def symbolic_inputs(pattern: Pattern, make: Callable[[str], Any]):
             counts[kind] = counts.get(kind, 0) + 1
             group.append(Feature(kind, vec(feature_name(kind, i, counts[kind]))))
         rows.append(group)
-        if kinds:
-            R = [[make(f"R{i}_{r}{c}") for c in (1, 2, 3)] for r in (1, 2, 3)]
-            motions.append(Camera(R, [make(f"T{i}_{r}") for r in (1, 2, 3)]))
-        else:
-            motions.append(Camera([[0] * 3] * 3, [0] * 3))  # occluded view: no rows, camera unused
+        # an occluded view has no rows, so its camera is unused
+        motions.append(symbolic_camera(i, make) if kinds else Camera([[0] * 3] * 3, [0] * 3))
     plane = [make("pi1_1"), make("pi1_2"), make("pi1_3"), make("pi2")] if pattern.plane else None
     return d1, rows, motions, plane
 
@@ -74,9 +77,32 @@ def sympy_matrix(pattern: Pattern) -> sympy.Matrix:
     return sympy.Matrix(multiple_view_matrix(*symbolic_inputs(pattern, sympy.Symbol)))
 
 
-def flint_matrix(pattern: Pattern) -> tuple[Matrix, flint.fmpq_mpoly_ctx]:
-    """M (eq. 50) of `pattern` over python-flint `fmpq_mpoly`, with its polynomial context."""
-    names = symbol_names(pattern)
-    ctx = flint.fmpq_mpoly_ctx.get(tuple(names), "degrevlex")
-    gens = dict(zip(names, ctx.gens(), strict=True))
-    return multiple_view_matrix(*symbolic_inputs(pattern, gens.__getitem__)), ctx
+def polynomial_ring(names: list[str], fixed: dict[str, Any] | None = None):
+    """A python-flint ring in the symbols of `names` not in `fixed`, and `make(name)` for `symbolic_inputs`.
+
+    Over ZZ (`fmpz_mpoly`) when every fixed value is an integer (or nothing is fixed), else over QQ
+    (`fmpq_mpoly`). `make` returns a generator, or the fixed value for a fixed name.
+    """
+    fixed = fixed or {}
+    free = [n for n in names if n not in fixed]
+    integral = all(flint.fmpq(v).q == 1 for v in fixed.values())
+    if not free:
+        raise ValueError("every symbol is fixed: nothing is symbolic")
+    ctx = (flint.fmpz_mpoly_ctx if integral else flint.fmpq_mpoly_ctx).get(tuple(free), "degrevlex")
+    gens = dict(zip(free, ctx.gens(), strict=True))
+    one = ctx.from_dict({(0,) * len(free): 1})
+    consts = {n: one * (flint.fmpz(flint.fmpq(v).p) if integral else flint.fmpq(v)) for n, v in fixed.items()}
+
+    def make(name: str):
+        return gens[name] if name in gens else consts[name]
+
+    return ctx, make
+
+
+def flint_matrix(pattern: Pattern, fixed: dict[str, Any] | None = None) -> tuple[Matrix, Any]:
+    """M (eq. 50) of `pattern` over python-flint polynomials, with its context.
+
+    `fixed` gives numeric values to some symbols (for example rational cameras, symbolic images).
+    """
+    ctx, make = polynomial_ring(symbol_names(pattern), fixed)
+    return multiple_view_matrix(*symbolic_inputs(pattern, make)), ctx

@@ -4,6 +4,7 @@ Backends: python-flint rationals (exact), sympy (exact), mpmath at 50 digits, Nu
 polynomials (M built over fmpq_mpoly, then evaluated at the scene) — all through the one definition, eq. (50).
 """
 
+import flint
 import pytest
 import sympy
 from scene_table import TABLE, build
@@ -54,9 +55,10 @@ def test_polynomial_backend_evaluates_to_the_same_matrix(name):
     """M over python-flint polynomials, evaluated at the scene, is entry for entry the exact M."""
     d1, rows, motions, plane, expected = build(name, 0)
     pat, values = _values(d1, rows, motions, plane)
-    Mpoly, _ctx = flint_matrix(pat)
+    Mpoly, ctx = flint_matrix(pat)  # over ZZ: fmpz_mpoly
+    qq = flint.fmpq_mpoly_ctx.get(ctx.names(), "degrevlex")
     point = [values[n] for n in symbol_names(pat)]
-    evaluated = [[e(*point) for e in row] for row in Mpoly]
+    evaluated = [[qq.from_dict(e.to_dict())(*point) for e in row] for row in Mpoly]
     assert evaluated == multiple_view_matrix(d1, rows, motions, plane)
     assert exact_rank(evaluated) == expected
     # and over sympy symbols, substituted

@@ -1,0 +1,113 @@
+"""``mvrank derive``: a thin layer from the command line to `mvrank.symbolic` (families, report, export)."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+from mvrank.errors import InputError
+from mvrank.matrix import Pattern
+from mvrank.symbolic.families import FAMILIES, derive
+from mvrank.symbolic.report import estimate, identity_lines, summary_table
+from mvrank.symbolic.structure import structures
+
+
+def _fail(message: str) -> int:
+    print(f"mvrank derive: {message}", file=sys.stderr)
+    return 2
+
+
+def _fixed_cameras(path: str, views: int) -> dict:
+    from mvrank.scene import load_scene
+
+    scene = load_scene(path)
+    if not scene.exact:
+        raise InputError("--cameras-from", "the scene holds floats; fixed cameras must be exact")
+    if scene.m != views:
+        raise InputError("--cameras-from", f"the scene has {scene.m} views, the derivation {views}")
+    fixed = {}
+    for i, cam in enumerate(scene.cameras[1:], start=2):
+        for r in range(3):
+            fixed[f"T{i}_{r + 1}"] = cam.T[r]
+            for c in range(3):
+                fixed[f"R{i}_{r + 1}{c + 1}"] = cam.R[r][c]
+    return fixed
+
+
+def write_atomically(path: str, text: str) -> None:
+    """Write `text` to `path` through a temporary file in the same folder, so no half-written file is left."""
+    target = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=target.parent if str(target.parent) else ".", prefix=f".{target.name}.")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.summary:
+        text = summary_table() + "\n"
+        return _emit(args, text)
+    if not args.family:
+        return _fail("give a FAMILY (or --summary)")
+    if args.family not in FAMILIES:
+        return _fail(f"unknown family {args.family!r}; choose one of {', '.join(FAMILIES)}")
+    try:
+        pattern = Pattern.parse(args.pattern, plane=args.plane) if args.pattern else None
+    except ValueError as exc:
+        return _fail(f"--pattern: {exc}")
+    if args.plane and pattern is None:
+        return _fail("--plane needs --pattern")
+    fam = FAMILIES[args.family]
+    views = args.views if args.views is not None else (pattern.views if pattern else fam.min_views)
+    if pattern is not None and args.views is not None and pattern.views != args.views:
+        return _fail(f"--pattern has {pattern.views} views but --views is {args.views}")
+    if views < fam.min_views:
+        return _fail(f"{args.family} needs at least {fam.min_views} views, got {views}")
+    if views > 60:
+        return _fail(f"--views {views}: more than 60 views is not supported")
+    if pattern is not None and args.family not in ("minors", "planar", "four-view"):
+        return _fail(f"{args.family} has a fixed matrix; --pattern applies to minors, planar and four-view")
+    est = estimate(args.family, views, pattern)
+    if est.terms > args.max_terms:
+        return _fail(f"refusing: {est.text()}, more than --max-terms {args.max_terms:,}; "
+                     "ask for fewer views, or raise --max-terms if this machine can take it")
+    try:
+        fixed = _fixed_cameras(args.cameras_from, views) if args.cameras_from else None
+    except InputError as exc:
+        return _fail(str(exc))
+    cs = derive(args.family, views, pattern, fixed)
+    if args.match:
+        lines = identity_lines(cs)
+        text = "\n".join(lines) + "\n" if lines else f"# {args.family}: no classical form to match\n"
+    elif args.structure:
+        rows = []
+        for n, (m, st) in enumerate(zip(cs.minors, structures(cs), strict=True)):
+            views_text = ",".join(str(v) if v else "plane" for v in m.views)
+            rows.append(f"minor {n}: views {views_text}; degree {st.degree}; {st.terms} terms; {st.kind()}; "
+                        f"{st.shape()}")
+        text = "\n".join(rows) + "\n"
+    else:
+        from mvrank.symbolic.export import FORMATS
+
+        text = FORMATS[args.format](cs)
+        if not text.endswith("\n"):
+            text += "\n"
+    return _emit(args, text)
+
+
+def _emit(args: argparse.Namespace, text: str) -> int:
+    if args.out:
+        try:
+            write_atomically(args.out, text)
+        except OSError as exc:
+            return _fail(f"--out {args.out}: {exc.strerror or exc}")
+    else:
+        sys.stdout.write(text)
+    return 0
