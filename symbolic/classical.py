@@ -89,10 +89,11 @@ def essential_form(v: _Vars, i: int) -> Any:
     return dot(v.x(i), matvec(matmul(hat(v.T(i)), v.R(i)), v.x(1)))
 
 
-def quadrifocal(v: _Vars, coimages: list[list]) -> Any:
-    """det[l_1ᵀΠ_1; l_2ᵀΠ_2; l_3ᵀΠ_3; l_4ᵀΠ_4] with Π_1 = [I, 0] (the quadrifocal tensor contracted)."""
-    rows = [[*coimages[0], coimages[0][0] * 0]]
-    for view, l in enumerate(coimages[1:], start=2):
+def quadrifocal(v: _Vars, l1: list, others: list[tuple[int, list]]) -> Any:
+    """det[l_1ᵀΠ_1; l_aᵀΠ_a; l_bᵀΠ_b; l_cᵀΠ_c] with Π_1 = [I, 0] (the quadrifocal tensor contracted with four
+    coimages); `others` are (view, coimage) pairs."""
+    rows = [[*l1, l1[0] * 0]]
+    for view, l in others:
         rows.append([*matvec(transpose(v.R(view)), l), dot(l, v.T(view))])
     return _det4(rows)
 
@@ -230,11 +231,10 @@ def _homography_lines(cs: ConstraintSet, v: _Vars) -> list[Identity]:
 def _four_view(cs: ConstraintSet, v: _Vars) -> list[Identity]:
     out = []
     for n, m in enumerate(cs.minors):
-        coimages = [v.l(1)] + [_coimage_of_row(v, lab.view, lab.kind, lab.row)
-                               for lab in sorted(m.labels, key=lambda lab: lab.view)]
+        others = [(lab.view, _coimage_of_row(v, lab.view, lab.kind, lab.row)) for lab in m.labels]
         rows = "; ".join(f"{'x̂' if lab.kind == 'point' else 'l'}_{lab.view}" +
                          (f"[{lab.row + 1}]" if lab.kind == "point" else "") for lab in m.labels)
-        out.append(_multiple(cs, n, f"Q(l_1; {rows}) = det[lᵀΠ] (quadrifocal)", quadrifocal(v, coimages)))
+        out.append(_multiple(cs, n, f"Q(l_1; {rows}) = det[lᵀΠ] (quadrifocal)", quadrifocal(v, v.l(1), others)))
     return out
 
 

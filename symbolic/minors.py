@@ -76,6 +76,8 @@ def to_sympy_poly(p: Any, gens: Sequence[sympy.Symbol]) -> sympy.Poly:
 
 def _normalise(p: Any) -> tuple[Any, Any]:
     """(q, s) with p = s·q, q primitive (over ZZ) or monic (over QQ) with positive leading coefficient."""
+    if not hasattr(p, "leading_coefficient"):  # a number: every nonzero one is proportional to 1
+        return p**0, p
     lc = p.leading_coefficient()
     if isinstance(p, flint.fmpz_mpoly):
         c = p.content()
@@ -86,7 +88,7 @@ def _normalise(p: Any) -> tuple[Any, Any]:
 
 def _bucket(p: Any) -> tuple[int, int]:
     """A cheap key; polynomials with the same key are compared with `==` (in C)."""
-    return len(p), p.total_degree()
+    return (len(p), p.total_degree()) if hasattr(p, "total_degree") else (0, 0)
 
 
 class _Dets:
