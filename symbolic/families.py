@@ -154,3 +154,66 @@ def derive(family: str, views: int | None = None, pattern: Pattern | None = None
     size = theorem_case(pat).upper + 1
     found, zeros, dups = minors(M, size, pat.row_labels(), fam.keep)
     return ConstraintSet(family, fam.equation, pat, ctx, size, found, zeros, dups)
+
+
+# --- one function per family (the same as derive(name, …)) ---------------------------------------------
+
+
+def bilinear(views: int = 2, fixed: dict[str, Any] | None = None) -> ConstraintSet:
+    """Eq. (18): x_iᵀ T̂_i R_i x_1 = 0, the 2×2 minors of one row group of M_p (16)."""
+    return derive("bilinear", views, fixed=fixed)
+
+
+def trilinear(views: int = 3, fixed: dict[str, Any] | None = None) -> ConstraintSet:
+    """Eq. (19): x̂_i (T_i x_1ᵀ R_jᵀ − R_i x_1 T_jᵀ) x̂_j = 0 for i, j ≥ 2 (i = j included): all 2×2 minors of M_p."""
+    return derive("trilinear", views, fixed=fixed)
+
+
+def line_rotation(views: int = 3, fixed: dict[str, Any] | None = None) -> ConstraintSet:
+    """Eq. (25): l_iᵀ R_i l̂_1 R_jᵀ l_j = 0, the minors of M_l (23) in its first three columns."""
+    return derive("line-rotation", views, fixed=fixed)
+
+
+def line_trilinear(views: int = 3, fixed: dict[str, Any] | None = None) -> ConstraintSet:
+    """Eq. (26): l_jᵀT_j l_iᵀR_i l̂_1 − l_iᵀT_i l_jᵀR_j l̂_1 = 0, the minors of M_l with its T column."""
+    return derive("line-trilinear", views, fixed=fixed)
+
+
+def point_line_line(views: int = 3, fixed: dict[str, Any] | None = None) -> ConstraintSet:
+    """Eq. (41): [l_iᵀR_i x_1][l_jᵀT_j] − [l_iᵀT_i][l_jᵀR_j x_1] = 0, the 2×2 minors of M_pl (39)."""
+    return derive("point-line-line", views, fixed=fixed)
+
+
+def homography_points(views: int = 2, fixed: dict[str, Any] | None = None) -> ConstraintSet:
+    """Eqs. (45)/(46): x̂_i T_i π¹x_1 − x̂_i R_i x_1 π² = 0, minors of M_p with the plane row (44)."""
+    return derive("homography-points", views, fixed=fixed)
+
+
+def homography_lines(views: int = 2, fixed: dict[str, Any] | None = None) -> ConstraintSet:
+    """Eq. (47): l_iᵀ(R_i − T_iπ¹/π²) l̂_1 = 0 (times π²), minors of M_l with the plane row (44)."""
+    return derive("homography-lines", views, fixed=fixed)
+
+
+def inclusion(views: int = 3, fixed: dict[str, Any] | None = None) -> ConstraintSet:
+    """Lemma 3: the 3×3 minors of M_lp (33), rank(M_lp) ≤ 2."""
+    return derive("inclusion", views, fixed=fixed)
+
+
+def coplanar(views: int = 2, fixed: dict[str, Any] | None = None) -> ConstraintSet:
+    """Eq. (49): the 2×2 minors of M̃_pl built from four coplanar points by the virtual features (48)."""
+    return derive("coplanar", views, fixed=fixed)
+
+
+def planar(pattern: Pattern | None = None, views: int = 2, fixed: dict[str, Any] | None = None) -> ConstraintSet:
+    """Corollaries 5 and 7: the minors that use the plane row (53) of any instance (default M_p)."""
+    return derive("planar", views if pattern is None else None, pattern, fixed)
+
+
+def four_view(pattern: Pattern | None = None, fixed: dict[str, Any] | None = None) -> ConstraintSet:
+    """Section 3.3.1: 3×3 minors of a case-(51) matrix with one row from each of three views (default M_lp)."""
+    return derive("four-view", 4 if pattern is None else None, pattern, fixed)
+
+
+def all_minors(pattern: Pattern, fixed: dict[str, Any] | None = None) -> ConstraintSet:
+    """Theorem 1: every (bound+1)×(bound+1) minor of M for `pattern` (eqs. 51/52)."""
+    return derive("minors", None, pattern, fixed)

@@ -301,3 +301,17 @@ def test_minors_helper_on_a_numeric_matrix():
     found, zeros, dups = minors(M, 2, labels)
     assert zeros == 1 and dups == 1 and len(found) == 1  # rows (0,2) and (1,2) give 1 and 2: proportional
     assert cross([1, 0, 0], [0, 1, 0]) == [0, 0, 1]
+
+
+def test_one_function_per_family():
+    from mvrank.symbolic import families as f
+
+    for name, fn in [("bilinear", f.bilinear), ("trilinear", f.trilinear), ("line-rotation", f.line_rotation),
+                     ("line-trilinear", f.line_trilinear), ("point-line-line", f.point_line_line),
+                     ("homography-points", f.homography_points), ("homography-lines", f.homography_lines),
+                     ("inclusion", f.inclusion), ("coplanar", f.coplanar), ("planar", f.planar),
+                     ("four-view", f.four_view)]:
+        a, b = fn(), derive(name)
+        assert [m.poly for m in a.minors] == [m.poly for m in b.minors], name
+    pat = Pattern.parse("l/x/l")
+    assert len(f.all_minors(pat).minors) == len(derive("minors", pattern=pat).minors) > 0
