@@ -17,18 +17,17 @@ import json
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
-import jsonschema
-
-from mvrank.errors import InputError, field_path
+from mvrank import schemas
+from mvrank.errors import InputError
 from mvrank.features import Line3, project_point
 from mvrank.geometry import Camera, Frame, NormalizationError, cayley_rotation, normalize_cameras
 from mvrank.linalg import Matrix, Scalar, Vector, cross, det3, dot
 from mvrank.matrix import Feature, Pattern, multiple_view_matrix, pattern_of
 from mvrank.numbers import MAX_DIGITS, Inexact, NumberError, describe, parse_number, to_float
+from mvrank.schemas import Rejected
 
 FORMAT = "mvrank-scene/1"
 MAX_FILE_BYTES = 50 * 2**20
@@ -85,33 +84,23 @@ class Scene:
 # --- reading the file ---------------------------------------------------------------------------------
 
 
-class _Rejected:
-    """Stands in for a JSON token mvrank refuses (NaN, ±Infinity, overflow, huge integers)."""
-
-    def __init__(self, text: str, why: str) -> None:
-        self.text, self.why = text, why
-
-    def __repr__(self) -> str:
-        return self.text
-
-
-def _parse_int(text: str) -> int | _Rejected:
+def _parse_int(text: str) -> int | Rejected:
     digits = len(text.lstrip("-"))
     if digits > MAX_DIGITS:
-        return _Rejected(f"<integer of {digits} digits>", f"integer has {digits} digits, more than {MAX_DIGITS}")
+        return Rejected(f"<integer of {digits} digits>", f"integer has {digits} digits, more than {MAX_DIGITS}")
     return int(text)
 
 
-def _parse_float(text: str) -> float | _Rejected:
+def _parse_float(text: str) -> float | Rejected:
     value = float(text)
     if not math.isfinite(value):
         shown = text if len(text) <= 40 else text[:37] + "..."
-        return _Rejected(shown, f"the float {shown} overflows float64; write it as an exact number string")
+        return Rejected(shown, f"the float {shown} overflows float64; write it as an exact number string")
     return value
 
 
-def _parse_constant(text: str) -> _Rejected:
-    return _Rejected(text, f"{text} is not a finite number")
+def _parse_constant(text: str) -> Rejected:
+    return Rejected(text, f"{text} is not a finite number")
 
 
 def read_json(path: str | Path) -> Any:
@@ -168,89 +157,23 @@ def _nesting_depth(text: str) -> int:
 
 # --- schema -------------------------------------------------------------------------------------------
 
-_VALIDATOR: jsonschema.protocols.Validator | None = None
-
 
 def schema() -> dict[str, Any]:
     """The JSON Schema of ``mvrank-scene/1`` shipped in the package."""
-    return json.loads(resources.files("mvrank").joinpath("scene.schema.json").read_text("utf-8"))
-
-
-def _validator() -> jsonschema.protocols.Validator:
-    global _VALIDATOR
-    if _VALIDATOR is None:
-        s = schema()
-        cls = jsonschema.validators.validator_for(s)
-        cls.check_schema(s)
-        _VALIDATOR = cls(s)
-    return _VALIDATOR
-
-
-def _json_type(value: Any) -> str:
-    if isinstance(value, _Rejected):
-        return repr(value)
-    if value is None:
-        return "null"
-    if isinstance(value, bool):
-        return "a boolean"
-    if isinstance(value, int | float):
-        return "a number"
-    if isinstance(value, str):
-        return "a string"
-    return "an array" if isinstance(value, list) else "an object"
-
-
-def _show(value: Any) -> str:
-    if isinstance(value, _Rejected):
-        return repr(value)
-    return _json_type(value) if isinstance(value, list | dict) else describe(value)
-
-
-def _schema_message(error: jsonschema.ValidationError) -> tuple[str, str]:
-    path = field_path(error.absolute_path)
-    inst = error.instance
-    if isinstance(inst, _Rejected):
-        return path, inst.why
-    sch = error.schema if isinstance(error.schema, dict) else {}
-    v = error.validator
-    if v == "required":
-        missing = [k for k in error.validator_value if k not in inst]
-        return path, f"missing required field {describe(missing[0])}"
-    if v == "additionalProperties":
-        known = set(sch.get("properties", {}))
-        extra = [k for k in inst if k not in known]
-        return path, f"unknown field {describe(extra[0])}"
-    if v == "const":
-        return path, f"expected {json.dumps(error.validator_value)}, got {_show(inst)}"
-    if v == "enum":
-        return path, f"expected one of {', '.join(map(json.dumps, error.validator_value))}, got {_show(inst)}"
-    if "x-expected" in sch:
-        return path, f"expected {sch['x-expected']}, got {_show(inst)}"
-    if v == "type":
-        names = {"object": "an object", "array": "an array", "string": "a string", "integer": "an integer"}
-        return path, f"expected {names.get(error.validator_value, error.validator_value)}, got {_json_type(inst)}"
-    if v in ("minItems", "maxItems"):
-        lo, hi = sch.get("minItems"), sch.get("maxItems")
-        want = f"{lo}" if lo == hi else (f"at least {lo}" if v == "minItems" else f"at most {hi}")
-        return path, f"expected {want} entries, got {len(inst)}"
-    if v == "maxLength":
-        return path, f"string longer than {error.validator_value} characters"
-    if v == "minimum":
-        return path, f"expected a number ≥ {error.validator_value}, got {_show(inst)}"
-    return path, error.message
+    return schemas.load_schema("mvrank", "scene.schema.json")
 
 
 def validate(obj: Any) -> None:
     """Check `obj` against the schema; the first problem (in document order) raises `InputError`."""
     if not isinstance(obj, dict):
-        raise InputError("scene", f"expected a JSON object, got {_json_type(obj)}")
+        raise InputError("scene", f"expected a JSON object, got {schemas.json_type(obj)}")
     if "format" not in obj:
         raise InputError("format", f'missing; expected "{FORMAT}"')
     if obj["format"] != FORMAT:
-        raise InputError("format", f'expected "{FORMAT}", got {_show(obj["format"])}')
-    error = next(iter(_validator().iter_errors(obj)), None)
+        raise InputError("format", f'expected "{FORMAT}", got {schemas.show(obj["format"])}')
+    error = schemas.first_error(schemas.validator("mvrank", "scene.schema.json"), obj, root="scene")
     if error is not None:
-        raise InputError(*_schema_message(error))
+        raise InputError(*error)
 
 
 # --- from checked JSON to a Scene ---------------------------------------------------------------------

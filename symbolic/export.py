@@ -32,12 +32,12 @@ from typing import Any
 import flint
 import sympy
 
+from mvrank import schemas
 from mvrank.matrix import Pattern
 from mvrank.numbers import NumberError, parse_number
 from mvrank.symbolic.minors import ConstraintSet
 
 FORMAT = "mvrank-polynomials/1"
-MAX_EXPONENT = 10**6  # largest exponent `from_json` accepts (a hostile file cannot ask for x^(10^100))
 
 Exponents = tuple[int, ...]
 Terms = dict[Exponents, Fraction]
@@ -283,69 +283,10 @@ def _fail(path: str, message: str) -> PolynomialFormatError:
     return PolynomialFormatError(f"{path}: {message}")
 
 
-def _kind(value: Any) -> str:
-    if value is None:
-        return "null"
-    if isinstance(value, bool):
-        return "a boolean"
-    if isinstance(value, int):
-        return "an integer"
-    if isinstance(value, float):
-        return "a float"
-    if isinstance(value, str):
-        return "a string"
-    if isinstance(value, list):
-        return "a list"
-    return "an object"
-
-
-def _object(value: Any, path: str, required: Sequence[str], optional: Sequence[str] = ()) -> dict[str, Any]:
-    """`value` as a JSON object with all `required` keys and no key beyond `required` and `optional`."""
-    if not isinstance(value, dict):
-        raise _fail(path, f"expected an object, got {_kind(value)}")
-
-    def where(key: str) -> str:
-        return key if path == "$" else f"{path}.{key}"
-
-    for key in required:
-        if key not in value:
-            raise _fail(where(key), "missing field")
-    for key in value:
-        if key not in required and key not in optional:
-            raise _fail(where(_safe(key)), f"unknown field (expected {', '.join(list(required) + list(optional))})")
-    return value
-
-
-def _string(value: Any, path: str) -> str:
-    if not isinstance(value, str):
-        raise _fail(path, f"expected a string, got {_kind(value)}")
-    return value
-
-
-def _int(value: Any, path: str, low: int = 0, high: int | None = None) -> int:
-    if isinstance(value, bool) or not isinstance(value, int):
-        raise _fail(path, f"expected an integer, got {_kind(value)}")
-    if value < low or (high is not None and value > high):
-        bound = f"between {low} and {high}" if high is not None else f"at least {low}"
-        raise _fail(path, f"integer {value} is not {bound}")
-    return value
-
-
-def _list(value: Any, path: str) -> list[Any]:
-    if not isinstance(value, list):
-        raise _fail(path, f"expected a list, got {_kind(value)}")
-    return value
-
-
-def _int_tuple(value: Any, path: str) -> tuple[int, ...]:
-    return tuple(_int(v, f"{path}[{j}]") for j, v in enumerate(_list(value, path)))
-
-
-def _coefficient(value: Any, path: str) -> Fraction:
-    if not isinstance(value, str):
-        raise _fail(path, f'coefficient must be an exact string like "-3/7", got {_kind(value)}')
+def _exact(text: str, path: str) -> Fraction:
+    """A coefficient string (already checked to be a string by the schema), read by `parse_number`."""
     try:
-        q = parse_number(value)
+        q = parse_number(text)
     except NumberError as err:
         raise _fail(path, str(err)) from None
     if not isinstance(q, flint.fmpq):  # parse_number gives Inexact only for JSON floats; kept as a guard
@@ -353,92 +294,65 @@ def _coefficient(value: Any, path: str) -> Fraction:
     return Fraction(int(q.p), int(q.q))
 
 
-def _pattern(value: Any, path: str) -> Pattern:
-    obj = _object(value, path, ("d1", "rows"), ("plane",))
-    d1 = _string(obj["d1"], f"{path}.d1")
-    if d1 not in ("point", "line"):
-        raise _fail(f"{path}.d1", f'expected "point" or "line", got {_safe(d1)!r}')
-    rows = []
-    for i, view in enumerate(_list(obj["rows"], f"{path}.rows")):
-        kinds = []
-        for j, kind in enumerate(_list(view, f"{path}.rows[{i}]")):
-            if kind not in ("point", "line"):
-                raise _fail(f"{path}.rows[{i}][{j}]", 'expected "point" or "line"')
-            kinds.append(kind)
-        rows.append(tuple(kinds))
-    plane = obj.get("plane", False)
-    if not isinstance(plane, bool):
-        raise _fail(f"{path}.plane", f"expected a boolean, got {_kind(plane)}")
-    return Pattern(d1, tuple(rows), plane)  # type: ignore[arg-type]
-
-
 def from_json(text: str | bytes) -> PolynomialData:
     """Read and validate an ``mvrank-polynomials/1`` document (inverse of `to_json`).
 
-    Raises `PolynomialFormatError` (a `ValueError`) whose message starts with the bad field's path, e.g.
-    ``polynomials[3].terms[0]: exponent vector has 5 entries, expected 24``. Coefficients are read exactly
-    by `mvrank.numbers.parse_number` (a regular expression, never `eval`).
+    The structure is checked against the shipped JSON Schema ``polynomials.schema.json``, then here what a
+    schema cannot say (see its description). Raises `PolynomialFormatError` (a `ValueError`) whose message
+    starts with the bad field's path, e.g. ``polynomials[3].terms[0]: exponent vector has 5 entries,
+    expected 24``. Coefficients are read exactly by `mvrank.numbers.parse_number` (a regular expression,
+    never `eval`).
     """
-    try:
-        doc = json.loads(text, object_pairs_hook=_no_duplicates, parse_constant=_reject_constant)
+    try:  # no JSON float belongs in this format, and JSON Schema would count 1.0 as an integer
+        doc = json.loads(text, object_pairs_hook=_no_duplicates, parse_float=schemas.Rejected,
+                         parse_constant=_reject_constant)
     except PolynomialFormatError:
         raise
     except (ValueError, TypeError) as err:
         raise PolynomialFormatError(f"invalid JSON: {err}") from None
-    top = _object(doc, "$", ("format", "family", "equation", "symbols", "polynomials"), ("pattern", "ring", "size"))
-    if top["format"] != FORMAT:
-        raise _fail("format", f'expected "{FORMAT}", got {_safe(json.dumps(top["format"]))}')
-    family = _string(top["family"], "family")
-    equation = _string(top["equation"], "equation")
-    pattern = _pattern(top["pattern"], "pattern") if "pattern" in top else None
-    ring = top.get("ring")
-    if ring is not None and ring not in ("ZZ", "QQ"):
-        raise _fail("ring", f'expected "ZZ" or "QQ", got {_safe(json.dumps(ring))}')
-    size = _int(top["size"], "size", low=1) if "size" in top else None
-    symbols = [_string(s, f"symbols[{i}]") for i, s in enumerate(_list(top["symbols"], "symbols"))]
+    error = schemas.first_error(schemas.validator("mvrank.symbolic", "polynomials.schema.json"), doc)
+    if error is not None:
+        raise _fail(*error)
+    symbols: list[str] = doc["symbols"]
     seen: set[str] = set()
     for i, s in enumerate(symbols):
-        if not _IDENT.fullmatch(s):
-            raise _fail(f"symbols[{i}]", f"{_safe(s)!r} is not an identifier [A-Za-z][A-Za-z0-9_]*")
         if s in seen:
             raise _fail(f"symbols[{i}]", f"duplicate symbol {s!r}")
         seen.add(s)
-    n = len(symbols)
+    p = doc.get("pattern")
+    pattern = None if p is None else Pattern(p["d1"], tuple(tuple(v) for v in p["rows"]), p.get("plane", False))
+    ring, size, n = doc.get("ring"), doc.get("size"), len(symbols)
     polys: list[Terms] = []
     rows, cols, views, scales = [], [], [], []
-    for i, entry in enumerate(_list(top["polynomials"], "polynomials")):
+    for i, obj in enumerate(doc["polynomials"]):
         path = f"polynomials[{i}]"
-        obj = _object(entry, path, ("terms", "rows", "cols", "views"), ("scale",))
-        r, c = _int_tuple(obj["rows"], f"{path}.rows"), _int_tuple(obj["cols"], f"{path}.cols")
+        r, c = tuple(obj["rows"]), tuple(obj["cols"])
         if len(r) != len(c):
             raise _fail(f"{path}.cols", f"has {len(c)} entries but rows has {len(r)}")
         if size is not None and len(r) != size:
             raise _fail(f"{path}.rows", f"has {len(r)} entries, expected size {size}")
         terms: Terms = {}
-        for j, term in enumerate(_list(obj["terms"], f"{path}.terms")):
+        for j, (exps, coefficient) in enumerate(obj["terms"]):
             tpath = f"{path}.terms[{j}]"
-            if not isinstance(term, list) or len(term) != 2:
-                raise _fail(tpath, "expected [exponent vector, coefficient string]")
-            exps = _list(term[0], tpath)
             if len(exps) != n:
                 raise _fail(tpath, f"exponent vector has {len(exps)} entries, expected {n}")
-            exp = tuple(_int(e, f"{tpath}[0][{k}]", 0, MAX_EXPONENT) for k, e in enumerate(exps))
-            coeff = _coefficient(term[1], tpath)
+            coeff = _exact(coefficient, tpath)
             if coeff == 0:
                 raise _fail(tpath, "coefficient is zero")
             if ring == "ZZ" and coeff.denominator != 1:
                 raise _fail(tpath, f'coefficient {_coeff_text(coeff)} is not an integer, but ring is "ZZ"')
-            if exp in terms:
+            if tuple(exps) in terms:
                 raise _fail(tpath, "repeats the exponent vector of an earlier term")
-            terms[exp] = coeff
+            terms[tuple(exps)] = coeff
         polys.append(terms)
         rows.append(r)
         cols.append(c)
-        views.append(_int_tuple(obj["views"], f"{path}.views"))
-        scales.append(_coefficient(obj["scale"], f"{path}.scale") if "scale" in obj else None)
+        views.append(tuple(obj["views"]))
+        scales.append(_exact(obj["scale"], f"{path}.scale") if "scale" in obj else None)
     if ring is None:
         ring = "ZZ" if all(c.denominator == 1 for p in polys for c in p.values()) else "QQ"
-    return PolynomialData(symbols, polys, family, equation, ring, size, pattern, rows, cols, views, scales)
+    return PolynomialData(symbols, polys, doc["family"], doc["equation"], ring, size, pattern, rows, cols, views,
+                          scales)
 
 
 def to_flint(data: PolynomialData, ctx: Any = None) -> tuple[Any, list[Any]]:
