@@ -13,6 +13,7 @@ from mvrank.matrix import Pattern
 from mvrank.symbolic.families import FAMILIES, derive
 from mvrank.symbolic.report import estimate, identity_lines, summary_table
 from mvrank.symbolic.structure import structures
+from mvrank.symbolic.symbols import camera_values
 
 
 def _fail(message: str) -> int:
@@ -28,13 +29,7 @@ def _fixed_cameras(path: str, views: int) -> dict:
         raise InputError("--cameras-from", "the scene holds floats; fixed cameras must be exact")
     if scene.m != views:
         raise InputError("--cameras-from", f"the scene has {scene.m} views, the derivation {views}")
-    fixed = {}
-    for i, cam in enumerate(scene.cameras[1:], start=2):
-        for r in range(3):
-            fixed[f"T{i}_{r + 1}"] = cam.T[r]
-            for c in range(3):
-                fixed[f"R{i}_{r + 1}{c + 1}"] = cam.R[r][c]
-    return fixed
+    return camera_values(scene.cameras)
 
 
 def write_atomically(path: str, text: str) -> None:

@@ -51,6 +51,17 @@ def symbolic_camera(view: int, make: Callable[[str], Any]) -> Camera:
     return Camera(R, [make(f"T{view}_{r}") for r in (1, 2, 3)])
 
 
+def camera_values(cameras: list[Camera]) -> dict[str, Any]:
+    """{``R{i}_{rc}``: …, ``T{i}_{r}``: …} for cameras[0] = Π_1 = [I, 0], cameras[i−1] = Π_i (i ≥ 2)."""
+    values = {}
+    for i, cam in enumerate(cameras[1:], start=2):
+        for r in range(3):
+            values[f"T{i}_{r + 1}"] = cam.T[r]
+            for c in range(3):
+                values[f"R{i}_{r + 1}{c + 1}"] = cam.R[r][c]
+    return values
+
+
 def symbolic_inputs(pattern: Pattern, make: Callable[[str], Any]):
     """(d1, rows, motions, plane) for `multiple_view_matrix`, every entry a symbol made by `make`."""
 

@@ -18,7 +18,7 @@ from mvrank.symbolic.families import FAMILIES, derive, four_view_patterns
 from mvrank.symbolic.minors import ConstraintSet, minors, to_sympy_poly
 from mvrank.symbolic.report import estimate, summary_rows
 from mvrank.symbolic.structure import group_of, is_image_group, structures
-from mvrank.symbolic.symbols import feature_name, sympy_matrix
+from mvrank.symbolic.symbols import camera_values, feature_name, sympy_matrix
 
 SEEDS = range(8)
 
@@ -53,12 +53,7 @@ def scene_values(family: str, pattern: Pattern, rng: random.Random, mismatch: bo
     plane = _plane_through(rng, X)
     on_plane = [X[0] + 1, X[1], X[2] - (plane[0] / plane[2]), flint.fmpq(1)]  # a second point of π
     L = Line3(X, on_plane if pattern.plane else scenes.point(rng))
-    values = {}
-    for i, cam in enumerate(cams[1:], start=2):
-        for r in range(3):
-            values[f"T{i}_{r + 1}"] = cam.T[r]
-            for c in range(3):
-                values[f"R{i}_{r + 1}{c + 1}"] = cam.R[r][c]
+    values = camera_values(cams)
     if pattern.plane:
         values.update({"pi1_1": plane[0], "pi1_2": plane[1], "pi1_3": plane[2], "pi2": plane[3]})
     if family == "coplanar":
@@ -115,12 +110,8 @@ def test_four_view_lines_need_only_meet_in_a_point():
     cams = scenes.cameras(rng, 4)
     X = scenes.point(rng)
     values = scene_values("four-view", cs.pattern, rng, False)
+    values.update(camera_values(cams))
     for i, cam in enumerate(cams, start=1):
-        for r in range(3):
-            if i > 1:
-                values[f"T{i}_{r + 1}"] = cam.T[r]
-                for c in range(3):
-                    values[f"R{i}_{r + 1}{c + 1}"] = cam.R[r][c]
         x = project_point(cam, X)
         line = project_line(cam, Line3(X, scenes.point(rng)))  # a different line through X in every view
         for c in range(3):
@@ -196,13 +187,7 @@ def test_expected_factors():
 def test_fixed_rational_cameras_symbolic_images():
     rng = random.Random(11)
     cams = scenes.cameras(rng, 3)
-    fixed = {}
-    for i, cam in enumerate(cams[1:], start=2):
-        for r in range(3):
-            fixed[f"T{i}_{r + 1}"] = cam.T[r]
-            for c in range(3):
-                fixed[f"R{i}_{r + 1}{c + 1}"] = cam.R[r][c]
-    cs = derive("trilinear", 3, fixed=fixed)
+    cs = derive("trilinear", 3, fixed=camera_values(cams))
     assert all(group_of(n)[0] == "x" for n in cs.names)
     X = scenes.point(rng)
     xs = [project_point(c, X) for c in cams]
