@@ -16,18 +16,32 @@ from typing import Any
 
 from mvrank.errors import InputError, MvrankError
 from mvrank.numbers import to_float
-from mvrank.numeric.verdict import verdict_for
+from mvrank.numeric.floatrank import data_scale
+from mvrank.numeric.verdict import rank_verdict
 from mvrank.scene import Scene, load_scene
 
 
 def check_scene(scene: Scene, dps: int | None = None, force_float: bool = False) -> dict[str, Any]:
-    """The report of ``mvrank check`` for one scene (a JSON-ready dict)."""
-    exact = scene.exact and dps is None and not force_float
+    """The report of ``mvrank check`` for one scene (a JSON-ready dict).
+
+    Exact scenes are decided exactly, or with certified ball arithmetic at `dps` digits, or (`force_float`)
+    in float64; scenes holding floats always get the float64 verdict of the tolerance model.
+    """
     M = scene.matrix()
-    if force_float and scene.exact:  # exact data, decided in float64 on purpose
-        M = [[to_float(e) for e in row] for row in M]
-    verdict = verdict_for(M, scene.pattern, exact=exact, dps=dps)
+    notes = []
+    if scene.exact and not force_float:
+        precision: str | int = "exact" if dps is None else dps
+    else:
+        precision = "float"
+        if scene.exact:  # exact data, decided in float64 on purpose
+            M = [[to_float(e) for e in row] for row in M]
+        elif dps is not None:
+            notes.append("--dps ignored: the scene's numbers are floats, so the float64 tolerance model applies")
+    scale = data_scale(scene.d1, scene.rows, scene.cameras[1:], scene.plane) if precision == "float" else None
+    verdict = rank_verdict(M, scene.pattern, precision, scale)
     report = {"scene": scene.name, **verdict.to_json()}
+    if notes:
+        report["notes"] = notes
     if scene.exact and (scene.ground_truth_points or scene.ground_truth_lines):
         report["ground_truth_mismatches"] = scene.ground_truth_mismatches()
     if scene.expect:

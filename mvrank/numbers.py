@@ -108,6 +108,8 @@ def to_float(q: object) -> float:
     """
     if isinstance(q, flint.fmpq):
         return int(q.p) / int(q.q)
+    if isinstance(q, flint.fmpz):
+        return float(int(q))
     return float(q)  # type: ignore[arg-type]
 
 

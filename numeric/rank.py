@@ -1,20 +1,15 @@
-"""Rank of M over each kind of scalar (DESIGN.md, "Numbers").
+"""Rank of M over each kind of number, with its evidence (DESIGN.md, "Numbers").
 
-- `exact_rank`: python-flint `fmpq_mat.rank` over Q — exact.
-- `sympy_rank`: `sympy.Matrix.rank` — exact over sympy's rationals (slow; a cross-check).
-- `mpmath_rank`: singular values at `dps` digits, with a stated decision rule (below).
-- `float_rank`: NumPy singular values in double precision, same rule with ε = 2⁻⁵³.
-
-Decision rule for the two inexact kinds. Rounding the entries of M to `u` (10⁻ᵈᵖˢ or 2⁻⁵³) and
-computing its SVD changes each singular value by at most about δ = c·u·‖M‖_F with
-c = √(rows·cols) (entry rounding, Weyl's inequality) plus a small multiple for the SVD itself; we use
-c = 4·√(rows·cols). A singular value σ ≤ δ is counted as zero (consistent with zero at this precision);
-σ > `margin`·δ (default 10) as nonzero; anything in between makes the rank **undecided** (None).
+- exact rationals: `exact_rank` (python-flint `fmpq_mat.rank`), `sympy_rank` (a slow cross-check);
+- high precision on exact data: `hp_evidence` — certified by ball arithmetic or undecided
+  (`mvrank.numeric.highprec`);
+- inexact numbers (floats, or mpmath numbers carrying `dps` digits): singular values and the tolerance model of
+  `mvrank.numeric.floatrank` — σ ≤ δ zero, σ > 10δ nonzero, otherwise undecided — with δ = γ·u·(data scale)
+  and u = 2⁻⁵³ or 10⁻ᵈᵖˢ (`float_evidence`, `mpmath_evidence`).
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -23,16 +18,13 @@ import mpmath
 import numpy as np
 import sympy
 
-from mvrank.errors import MvrankError
 from mvrank.linalg import Matrix
+from mvrank.numeric.floatrank import GAMMA, MARGIN, UNIT, float_decision, float_singular_values, matrix_scale
+from mvrank.numeric.highprec import hp_rank, to_fmpq
 
-DEFAULT_MARGIN = 10.0
 
-
-class InexactOverflow(MvrankError):
-    """Float64 cannot hold the entries of M."""
-
-FLOAT_UNIT = 2.0**-53
+def _g(x: Any) -> float:
+    return float(f"{float(x):.6e}")
 
 
 @dataclass(frozen=True)
@@ -42,17 +34,20 @@ class RankEvidence:
     rank: int | None
     method: str
     exact: bool
+    precision: str
     singular_values: list[float] = field(default_factory=list)
     zero_threshold: float | None = None
     nonzero_threshold: float | None = None
-    precision: str = ""
+    extra: dict[str, Any] = field(default_factory=dict)
 
     def to_json(self) -> dict[str, Any]:
         out: dict[str, Any] = {"method": self.method, "precision": self.precision}
-        if not self.exact:
-            out["singular_values"] = [float(f"{s:.6e}") for s in self.singular_values]
-            out["zero_threshold"] = float(f"{self.zero_threshold:.6e}")
-            out["nonzero_threshold"] = float(f"{self.nonzero_threshold:.6e}")
+        if self.singular_values:
+            out["singular_values"] = [_g(s) for s in self.singular_values]
+        if self.zero_threshold is not None:
+            out["zero_threshold"] = _g(self.zero_threshold)
+            out["nonzero_threshold"] = _g(self.nonzero_threshold)
+        out.update(self.extra)
         return out
 
 
@@ -68,7 +63,7 @@ def exact_rank(M: Matrix) -> int:
 
 
 def exact_evidence(M: Matrix) -> RankEvidence:
-    return RankEvidence(exact_rank(M), "python-flint fmpq_mat.rank", True, precision="exact rationals")
+    return RankEvidence(exact_rank(M), "python-flint fmpq_mat.rank", True, "exact rationals")
 
 
 def sympy_rank(M: Matrix) -> int:
@@ -76,39 +71,47 @@ def sympy_rank(M: Matrix) -> int:
     return sympy.Matrix(M).rank() if M else 0
 
 
-def _decide(sigmas: list, delta, margin: float) -> int | None:
-    rank = 0
-    for s in sigmas:
-        if s > margin * delta:
-            rank += 1
-        elif s > delta:
-            return None
-    return rank
+def hp_evidence(M: Matrix, dps: int = 50) -> RankEvidence:
+    """Certified rank of exact data at `dps` digits (arb balls), or undecided with the certified range."""
+    h = hp_rank(M, dps)
+    extra: dict[str, Any] = {"certified_range": [h.certified_lower, h.certified_upper],
+                             "singular_value_radii": [_g(s.rad()) for s in h.singular_values]}
+    if h.rank is None:
+        extra["digits_needed"] = h.digits_needed
+    return RankEvidence(h.rank, "arb ball arithmetic: Gram eigenvalues and Cauchy–Binet certificate", False,
+                        f"dps={dps} (Gram at 2·dps)", [s.mid() for s in h.singular_values], extra=extra)
 
 
-def mpmath_rank(M: Matrix, dps: int = 50, margin: float = DEFAULT_MARGIN) -> RankEvidence:
-    """Rank from singular values computed with mpmath at `dps` digits (None when undecided)."""
-    rows, cols = len(M), len(M[0])
+def _tolerance(sigmas: list, unit: float, scale: float, scale_kind: str, method: str, precision: str
+               ) -> RankEvidence:
+    delta = GAMMA * unit * scale
+    rank = float_decision(sigmas, delta)
+    return RankEvidence(rank, method, False, precision, [float(s) for s in sigmas], delta, MARGIN * delta,
+                        extra={"tolerance_model": f"δ = {GAMMA:g}·u·scale, u = {unit:.3g}, scale from {scale_kind}"})
+
+
+def float_evidence(M: Matrix | np.ndarray, scale: float | None = None) -> RankEvidence:
+    """float64 singular values and the tolerance model; `scale` from `floatrank.data_scale` when known."""
+    sigmas = list(float_singular_values(M))
+    kind = "the scene's data" if scale is not None else "‖M‖_F·√(rows·cols) (inputs unknown)"
+    return _tolerance(sigmas, UNIT, scale if scale is not None else matrix_scale(M), kind, "numpy.linalg.svd",
+                      "float64")
+
+
+def mpmath_singular_values(M: Matrix, dps: int) -> list:
+    """Reference singular values by `mpmath.svd_r` at `dps` digits (largest first)."""
     with mpmath.workdps(dps):
-        A = mpmath.matrix([[mpmath.mpf(e) if not isinstance(e, flint.fmpq) else
-                            mpmath.mpf(int(e.p)) / int(e.q) for e in row] for row in M])
-        sigmas = sorted(mpmath.svd_r(A, compute_uv=False), reverse=True)
-        fro = mpmath.mnorm(A, "f")
-        delta = 4 * mpmath.sqrt(rows * cols) * mpmath.mpf(10) ** (-dps) * fro
-        rank = _decide(sigmas, delta, margin)
-        return RankEvidence(rank, "mpmath.svd_r", False, [float(s) for s in sigmas], float(delta),
-                            float(margin * delta), f"mpmath dps={dps}")
+        A = mpmath.matrix([[e if isinstance(e, mpmath.mpf) else mpmath.mpf(to_fmpq(e).p) / int(to_fmpq(e).q)
+                            for e in row] for row in M])
+        return sorted(mpmath.svd_r(A, compute_uv=False), reverse=True)
 
 
-def float_rank(M: Matrix | np.ndarray, margin: float = DEFAULT_MARGIN) -> RankEvidence:
-    """Rank from NumPy's double-precision singular values (None when undecided)."""
-    A = np.asarray(M, dtype=float)
-    if not np.all(np.isfinite(A)):
-        raise InexactOverflow("M has entries beyond the float64 range (products of the scene's numbers overflow); "
-                              "write the numbers exactly or rescale them")
-    rows, cols = A.shape
-    sigmas = list(np.linalg.svd(A, compute_uv=False))
-    delta = 4 * math.sqrt(rows * cols) * FLOAT_UNIT * float(np.linalg.norm(A))
-    rank = _decide(sigmas, delta, margin)
-    return RankEvidence(rank, "numpy.linalg.svd", False, [float(s) for s in sigmas], delta,
-                        margin * delta, "float64")
+def mpmath_evidence(M: Matrix, dps: int, scale: float | None = None) -> RankEvidence:
+    """Rank of inexact numbers that carry `dps` digits (e.g. mpmath data): svd_r and the tolerance model."""
+    sigmas = mpmath_singular_values(M, dps)
+    if scale is None:
+        scale_kind = "‖M‖_F·√(rows·cols) (inputs unknown)"
+        scale = float(mpmath.mnorm(mpmath.matrix(M), "f")) * (len(M) * len(M[0])) ** 0.5
+    else:
+        scale_kind = "the scene's data"
+    return _tolerance([float(s) for s in sigmas], 10.0**-dps, scale, scale_kind, "mpmath.svd_r", f"mpmath dps={dps}")

@@ -3,7 +3,11 @@
 - `holds`: rank = the upper bound (the generic value for corresponding features);
 - `violated`: rank above the bound — the features do not correspond (Remark 2);
 - `degenerate`: rank below the upper bound — one of the degenerate configurations of Section 5;
-- `undecided`: an inexact rank the precision cannot decide (see `mvrank.numeric.rank`).
+- `undecided`: the precision does not decide the rank (see `mvrank.numeric.rank`).
+
+`rank_verdict(M, pattern, precision)` with precision ``"exact"`` (rationals, python-flint), an integer
+number of digits (certified ball arithmetic on exact data; the tolerance model on mpmath numbers) or
+``"float"`` (float64 and the tolerance model). Every verdict serialises with the keys of ``mvrank check``.
 """
 
 from __future__ import annotations
@@ -11,9 +15,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+import flint
+
 from mvrank.linalg import Matrix
 from mvrank.matrix import Pattern
-from mvrank.numeric.rank import RankEvidence, exact_evidence, float_rank, mpmath_rank
+from mvrank.numeric.rank import RankEvidence, exact_evidence, float_evidence, hp_evidence, mpmath_evidence
 from mvrank.theorem import instance_equation, instance_name, reading, theorem_case
 
 VERDICTS = ("holds", "violated", "degenerate", "undecided")
@@ -56,14 +62,27 @@ def classify(rank: int | None, upper: int) -> str:
     return "holds" if rank == upper else "degenerate"
 
 
-def verdict_for(M: Matrix, pattern: Pattern, exact: bool, dps: int | None = None) -> Verdict:
-    """Decide rank(M) exactly (rationals), at `dps` digits (mpmath), or in float64, and judge it."""
-    if exact:
-        evidence = exact_evidence(M)
-    elif dps is not None:
-        evidence = mpmath_rank(M, dps)
-    else:
-        evidence = float_rank(M)
+def _is_exact(M: Matrix) -> bool:
+    return all(isinstance(e, flint.fmpq | flint.fmpz | int) for row in M for e in row)
+
+
+def evidence_for(M: Matrix, precision: str | int = "exact", scale: float | None = None) -> RankEvidence:
+    """The rank evidence at `precision` ("exact", "float" or a number of digits)."""
+    if precision == "exact":
+        if not _is_exact(M):
+            raise ValueError("precision 'exact' needs rational entries")
+        return exact_evidence(M)
+    if precision == "float":
+        return float_evidence(M, scale)
+    if isinstance(precision, int) and not isinstance(precision, bool) and precision >= 5:
+        return hp_evidence(M, precision) if _is_exact(M) else mpmath_evidence(M, precision, scale)
+    raise ValueError(f"precision: expected 'exact', 'float' or digits ≥ 5, got {precision!r}")
+
+
+def rank_verdict(M: Matrix, pattern: Pattern, precision: str | int = "exact", scale: float | None = None
+                 ) -> Verdict:
+    """Decide rank(M) at `precision` and judge it against Theorem 1 for `pattern` (eqs. 51/52)."""
+    evidence = evidence_for(M, precision, scale)
     case = theorem_case(pattern)
     rank = evidence.rank
     return Verdict(
@@ -74,8 +93,8 @@ def verdict_for(M: Matrix, pattern: Pattern, exact: bool, dps: int | None = None
         rank=rank,
         bounds=(case.lower, case.upper),
         verdict=classify(rank, case.upper),
-        exact=exact,
+        exact=evidence.exact,
         evidence=evidence,
-        reading=("the precision does not decide the rank; see the singular values and thresholds"
-                 if rank is None else reading(pattern, rank)),
+        reading=("the precision does not decide the rank; see the evidence" if rank is None
+                 else reading(pattern, rank)),
     )

@@ -11,7 +11,8 @@ from scene_table import TABLE, build
 
 from mvrank.matrix import multiple_view_matrix, pattern_of
 from mvrank.numbers import to_float
-from mvrank.numeric.rank import exact_rank, float_rank, mpmath_rank, sympy_rank
+from mvrank.numeric.floatrank import data_scale
+from mvrank.numeric.rank import exact_rank, float_evidence, hp_evidence, mpmath_evidence, sympy_rank
 from mvrank.symbolic.symbols import flint_matrix, symbol_names, symbolic_inputs
 
 SEEDS = (0, 1, 2)
@@ -33,21 +34,53 @@ def _values(d1, rows, motions, plane):
     return pat, dict(zip(names, flat, strict=True))
 
 
-BACKENDS = {
-    "flint": lambda M: exact_rank(M),
-    "sympy": lambda M: sympy_rank([[sympy.Rational(int(e.p), int(e.q)) for e in row] for row in M]),
-    "mpmath-50": lambda M: mpmath_rank(M, dps=50).rank,
-    "float64": lambda M: float_rank([[to_float(e) for e in row] for row in M]).rank,
-}
+def _convert(d1, rows, motions, plane, f):
+    """The scene's inputs in another number type: the same eq. (50) then builds M over those numbers."""
+    from mvrank.geometry import Camera
+    from mvrank.matrix import Feature
+
+    feat = lambda x: Feature(x.kind, [f(c) for c in x.vector])  # noqa: E731
+    return (feat(d1), [[feat(x) for x in group] for group in rows],
+            [Camera([[f(e) for e in r] for r in c.R], [f(t) for t in c.T]) for c in motions],
+            None if plane is None else [f(c) for c in plane])
 
 
-@pytest.mark.parametrize("backend", sorted(BACKENDS))
+def _mpf(q):
+    import mpmath
+
+    with mpmath.workdps(50):
+        return mpmath.mpf(int(q.p)) / int(q.q)
+
+
+def _sym(q):
+    return sympy.Rational(int(q.p), int(q.q))
+
+
+def _rank_with(backend, inputs):
+    if backend == "flint":
+        return exact_rank(multiple_view_matrix(*inputs))
+    if backend == "arb-50":  # certified ball arithmetic on the exact M
+        return hp_evidence(multiple_view_matrix(*inputs), 50).rank
+    if backend == "sympy":
+        return sympy_rank(multiple_view_matrix(*_convert(*inputs, _sym)))
+    scale = data_scale(*inputs)
+    if backend == "mpmath-50":  # M over mpmath numbers of 50 digits, the tolerance model at u = 1e-50
+        import mpmath
+
+        with mpmath.workdps(50):
+            return mpmath_evidence(multiple_view_matrix(*_convert(*inputs, _mpf)), 50, scale).rank
+    return float_evidence(multiple_view_matrix(*_convert(*inputs, to_float)), scale).rank
+
+
+BACKENDS = ("arb-50", "flint", "float64", "mpmath-50", "sympy")
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize("name", sorted(TABLE))
 def test_every_backend_gives_the_paper_rank(name, backend):
     for seed in SEEDS:
         d1, rows, motions, plane, expected = build(name, seed)
-        M = multiple_view_matrix(d1, rows, motions, plane)
-        assert BACKENDS[backend](M) == expected, (name, seed, backend)
+        assert _rank_with(backend, (d1, rows, motions, plane)) == expected, (name, seed, backend)
 
 
 @pytest.mark.parametrize("name", sorted(TABLE))
@@ -68,7 +101,8 @@ def test_polynomial_backend_evaluates_to_the_same_matrix(name):
 
 
 def test_float_backend_misses_a_1e_30_mismatch_that_exact_backends_see():
-    """Why exact first: moving one image by 1e-30 raises the exact rank to 2; float64 cannot see it."""
+    """Why exact first: moving one image by 1e-30 raises the exact rank to 2; float64 cannot see it (it calls the
+    rank 1, as the tolerance model must: the move is far below the rounding of the data); 50 digits certify 2."""
     from flint import fmpq
 
     d1, rows, motions, plane, _ = build("generic_points", 0)
@@ -77,5 +111,5 @@ def test_float_backend_misses_a_1e_30_mismatch_that_exact_backends_see():
     rows[-1] = [type(rows[-1][0])("point", x)]
     M = multiple_view_matrix(d1, rows, motions, plane)
     assert exact_rank(M) == 2
-    assert mpmath_rank(M, dps=50).rank == 2
-    assert float_rank([[to_float(e) for e in row] for row in M]).rank == 1
+    assert hp_evidence(M, 50).rank == 2
+    assert float_evidence([[to_float(e) for e in row] for row in M], data_scale(d1, rows, motions, plane)).rank == 1
