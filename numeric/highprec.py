@@ -4,18 +4,23 @@ The numbers given (rationals, or floats and mpmath numbers, which are exact bina
 At `dps` digits:
 
 - **singular values** σ_i of M come from the eigenvalues of the Gram matrix MᵀM, enclosed by
-  `arb_mat.eig(multiple=True)`; the Gram matrix is formed at 2·dps digits (plus guard bits), so that the σ_i
-  are resolved down to about 10⁻ᵈᵖˢ·σ₁, as an SVD at dps digits would resolve them. This is the fast path
-  (tens to hundreds of µs, against milliseconds for `mpmath.svd_r`; `tests/test_highprec.py` checks agreement).
+  `arb_mat.eig(multiple=True)`. The Gram matrix is formed at 4·dps digits (plus guard bits), so the σ_i are
+  resolved to about 10⁻²ᵈᵖˢ·σ₁ — dps digits of margin below the decision threshold 10⁻ᵈᵖˢ·σ₁ of the gap rule.
+  This is the fast path (tens to hundreds of µs, against milliseconds for `mpmath.svd_r` at dps digits;
+  `tests/test_numeric_engine.py` checks agreement).
 - **the rank certificate**: the coefficients of the characteristic polynomial of MᵀM are (up to sign)
   e_k = Σ (k×k minors of M)² (Cauchy–Binet). rank ≥ k is certified when the ball of e_k lies in (0, ∞).
   A k×k minor is an integer over the product of its rows' denominators, so a nonzero e_k is at least 1/P_k²
   (P_k the product of the k largest row denominators): rank < k is certified when |e_k| < 1/P_k². The rank
-  is reported when both ends meet; otherwise it is `None` (undecided) with the certified range. The precision
-  this needs grows with the size of the numbers: the evidence says about how many digits would decide it.
+  is `certified` when both ends meet. The zero certificate needs more digits as the numbers grow (the evidence
+  says about how many); short of it, **the gap rule at dps digits** decides: rank r when σ_{r+1}'s ball holds
+  0 and lies below 10⁻ᵈᵖˢ·σ₁ while σ_r is certified above ten times that (reported with `certified: false`).
+  Otherwise the rank is `None`: undecided, with the certified range.
 
-Why no threshold: a scene whose image is moved by 10⁻⁶⁰ and the unmoved scene round to the same numbers at
-50 digits, so any rule that calls a tiny singular value zero is wrong on one of them. Certificates are not.
+What the gap rule cannot see: a perturbation below the resolution (about 10⁻²ᵈᵖˢ·σ₁) leaves its σ's ball holding
+0, so such a scene is judged like the unperturbed one — no finite precision can tell them apart, and inputs that
+carry information below 10⁻²ᵈᵖˢ need a larger dps. Above the resolution a nonzero σ's ball excludes 0 and the
+answer is certified.
 """
 
 from __future__ import annotations
@@ -34,6 +39,7 @@ from mvrank.linalg import Matrix
 @dataclass(frozen=True)
 class HighPrecision:
     rank: int | None
+    certified: bool  # True: both ends certified; False: the upper end by the gap rule at dps digits
     certified_lower: int  # rank ≥ this is certified
     certified_upper: int  # rank ≤ this is certified
     singular_values: list[Any]  # arb balls, largest first
@@ -91,10 +97,10 @@ def _row_denominators(rows: list[list[flint.fmpq]]) -> list[Any]:
 def _approximate_eigenvalues(G: Any, dps: int) -> list[Any]:
     """Eigenvalues of the midpoint of G by mpmath (used only for display when arb cannot isolate them; the
     rank certificate never depends on them). Returned as exact balls of radius 0 — marked by the caller."""
-    with mpmath.workdps(2 * dps + 10):
-        A = mpmath.matrix([[mpmath.mpf(G[i, j].mid().str(2 * dps + 10, radius=False)) for j in range(G.ncols())]
+    with mpmath.workdps(4 * dps + 20):
+        A = mpmath.matrix([[mpmath.mpf(G[i, j].mid().str(4 * dps + 20, radius=False)) for j in range(G.ncols())]
                            for i in range(G.nrows())])
-        return [flint.arb(mpmath.nstr(v, 2 * dps + 5)) for v in mpmath.eigsy(A, eigvals_only=True)]
+        return [flint.arb(mpmath.nstr(v, 4 * dps + 10)) for v in mpmath.eigsy(A, eigvals_only=True)]
 
 
 def _balls(M: Matrix, dps: int) -> tuple[list[Any], list[Any], list[Any]]:
@@ -109,7 +115,7 @@ def _balls(M: Matrix, dps: int) -> tuple[list[Any], list[Any], list[Any]]:
     dens = sorted(_row_denominators(rows), reverse=True)
     old = flint.ctx.prec
     try:
-        flint.ctx.prec = 2 * _bits(dps) + 32
+        flint.ctx.prec = 4 * _bits(dps) + 64
         A = flint.arb_mat(Q)
         G = A.transpose() * A
         n = G.nrows()
@@ -137,7 +143,7 @@ def _balls(M: Matrix, dps: int) -> tuple[list[Any], list[Any], list[Any]]:
 def hp_rank(M: Matrix, dps: int = 50) -> HighPrecision:
     """The rank of M certified at `dps` digits, or None with the certified range (see the module docstring)."""
     if not M:
-        return HighPrecision(0, 0, 0, [], [], dps, 0)
+        return HighPrecision(0, True, 0, 0, [], [], dps, 0)
     sigmas, e, zero_below = _balls(M, dps)
     n = len(e)
     lower = 0
@@ -152,10 +158,19 @@ def hp_rank(M: Matrix, dps: int = 50) -> HighPrecision:
             upper = k - 1
             break
     rank = lower if lower == upper else None
+    certified = rank is not None
+    if rank is None and lower < len(sigmas):
+        # the gap rule at dps digits: σ_{lower+1} is indistinguishable from 0 (its ball holds 0) and below
+        # 10⁻ᵈᵖˢ·σ₁, while σ_lower (certified > 0) is above 10·10⁻ᵈᵖˢ·σ₁
+        delta = sigmas[0].mid() * flint.arb(10) ** (-dps)
+        below = sigmas[lower].lower() <= 0 and sigmas[lower].upper() <= delta
+        above = lower == 0 or sigmas[lower - 1].lower() > 10 * delta
+        if below and above:
+            rank = lower
     need = 0
-    if rank is None:
+    if not certified:
         # deciding e_{lower+1} = 0 needs its error below 1/P²: about log10(|e| · P²) / 2 digits at 2·dps
         k = lower
         mag = (abs(e[k].mid()) + 1) / zero_below[k]
         need = int(float(mag.log() / math.log(10))) // 2 + 10
-    return HighPrecision(rank, lower, upper, sigmas, e, dps, need)
+    return HighPrecision(rank, certified, lower, upper, sigmas, e, dps, need)

@@ -74,12 +74,12 @@ def sympy_rank(M: Matrix) -> int:
 def hp_evidence(M: Matrix, dps: int = 50) -> RankEvidence:
     """Certified rank of exact data at `dps` digits (arb balls), or undecided with the certified range."""
     h = hp_rank(M, dps)
-    extra: dict[str, Any] = {"certified_range": [h.certified_lower, h.certified_upper],
+    extra: dict[str, Any] = {"certified": h.certified, "certified_range": [h.certified_lower, h.certified_upper],
                              "singular_value_radii": [_g(s.rad()) for s in h.singular_values]}
-    if h.rank is None:
-        extra["digits_needed"] = h.digits_needed
+    if not h.certified:
+        extra["digits_to_certify"] = h.digits_needed
     return RankEvidence(h.rank, "arb ball arithmetic: Gram eigenvalues and Cauchy–Binet certificate", False,
-                        f"dps={dps} (Gram at 2·dps)", [s.mid() for s in h.singular_values], extra=extra)
+                        f"dps={dps} (σ resolved to 10^-{2 * dps} of σ₁)", [s.mid() for s in h.singular_values], extra=extra)
 
 
 def _tolerance(sigmas: list, unit: float, scale: float, scale_kind: str, method: str, precision: str
@@ -101,7 +101,7 @@ def float_evidence(M: Matrix | np.ndarray, scale: float | None = None) -> RankEv
 def mpmath_singular_values(M: Matrix, dps: int) -> list:
     """Reference singular values by `mpmath.svd_r` at `dps` digits (largest first)."""
     with mpmath.workdps(dps):
-        A = mpmath.matrix([[e if isinstance(e, mpmath.mpf) else mpmath.mpf(to_fmpq(e).p) / int(to_fmpq(e).q)
+        A = mpmath.matrix([[e if isinstance(e, mpmath.mpf) else mpmath.mpf(int(to_fmpq(e).p)) / int(to_fmpq(e).q)
                             for e in row] for row in M])
         return sorted(mpmath.svd_r(A, compute_uv=False), reverse=True)
 
