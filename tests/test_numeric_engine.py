@@ -78,8 +78,8 @@ def _inputs(cams, xs):
 
 def test_float_model_uses_the_data_scale_near_a_degeneracy():
     """Near the baseline M is tiny; a threshold relative to ‖M‖ would call rounding noise a violation."""
-    from mvrank.linalg import matvec
     from mvrank.geometry import cayley_rotation
+    from mvrank.linalg import matvec
 
     d = [fmpq(1), fmpq(2), fmpq(-1)]
 
