@@ -110,6 +110,41 @@ def _cmd_derive(args: argparse.Namespace) -> int:
     return derive_command.run(args)
 
 
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from mvrank.numeric import sweep
+
+    if args.scenes < 1 or args.scenes > 10**8:
+        print("mvrank sweep: --scenes must be between 1 and 100000000", file=sys.stderr)
+        return 2
+    if args.workers < 1:
+        print("mvrank sweep: --workers must be at least 1", file=sys.stderr)
+        return 2
+    print(f"mvrank sweep {args.claim}: {args.scenes} scenes, seed {args.seed}, {args.workers} worker(s)",
+          file=sys.stderr)
+
+    def progress(items):
+        try:
+            from tqdm import tqdm
+        except ImportError:  # pragma: no cover - tqdm is a dependency
+            return items
+        return tqdm(items, total=-(-args.scenes // sweep.CHUNK), desc=f"sweep {args.claim}", unit="chunk",
+                    file=sys.stderr)
+
+    try:
+        result = sweep.run_sweep(args.claim, args.scenes, args.seed, args.workers, args.executor, args.dps,
+                                 args.float, progress)
+    except ValueError as exc:
+        print(f"mvrank sweep: {exc}", file=sys.stderr)
+        return 2
+    out = args.out or f"sweep-{args.claim}-seed{args.seed}.json"
+    from mvrank.symbolic.derive_command import write_atomically
+
+    write_atomically(out, sweep.render_json(result))
+    print(sweep.table(result))
+    print(f"wrote {out}: {result['counterexamples']} counterexamples, {result['unexpected']} unexpected")
+    return 1 if result["counterexamples"] or result["unexpected"] else 0
+
+
 def _positive(text: str) -> int:
     try:
         value = int(text)
@@ -152,6 +187,20 @@ def parser() -> argparse.ArgumentParser:
     d.add_argument("--max-terms", type=int, default=20_000_000, metavar="N",
                    help="refuse requests whose estimated size exceeds N terms (default 2e7)")
     d.set_defaults(run=_cmd_derive)
+
+    w = sub.add_parser("sweep", help="check a claim on many generated scenes",
+                       description="Check a statement of the paper (theorem-1, lemma-1 … lemma-4, corollary-2, "
+                                   "corollary-4, corollary-7, remark-1, remark-2) on generated exact scenes.")
+    w.add_argument("claim")
+    w.add_argument("--scenes", type=int, default=1000, metavar="N")
+    w.add_argument("--seed", type=int, default=0, metavar="S")
+    w.add_argument("--workers", type=int, default=1, metavar="W")
+    w.add_argument("--executor", choices=["local", "dask"], default="local")
+    wp = w.add_mutually_exclusive_group()
+    wp.add_argument("--dps", type=_positive, help="decide with certified ball arithmetic at this many digits")
+    wp.add_argument("--float", action="store_true", help="decide in float64 with the tolerance model")
+    w.add_argument("--out", metavar="FILE", help="JSON result (default sweep-CLAIM-seedS.json)")
+    w.set_defaults(run=_cmd_sweep)
     return p
 
 

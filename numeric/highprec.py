@@ -28,6 +28,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from fractions import Fraction
+from math import comb
 from typing import Any
 
 import flint
@@ -97,10 +98,43 @@ def _row_denominators(rows: list[list[flint.fmpq]]) -> list[Any]:
 def _approximate_eigenvalues(G: Any, dps: int) -> list[Any]:
     """Eigenvalues of the midpoint of G by mpmath (used only for display when arb cannot isolate them; the
     rank certificate never depends on them). Returned as exact balls of radius 0 — marked by the caller."""
+    dps = max(dps, 60)
     with mpmath.workdps(4 * dps + 20):
         A = mpmath.matrix([[mpmath.mpf(G[i, j].mid().str(4 * dps + 20, radius=False)) for j in range(G.ncols())]
                            for i in range(G.nrows())])
         return [flint.arb(mpmath.nstr(v, 4 * dps + 10)) for v in mpmath.eigsy(A, eigvals_only=True)]
+
+
+def _eigenvalues(G: Any, e: list[Any]) -> list[Any]:
+    """Eigenvalues of the Gram matrix G as balls.
+
+    With r leading invariants certified nonzero, the characteristic polynomial is x^{n−r}·q(x) + (terms whose
+    coefficients are balls around 0): the r nonzero eigenvalues are the roots of q = x^r − e_1x^{r−1} + … ± e_r
+    (isolated and refined by `acb_poly.roots`, cheap), and each of the others is at most e_{r+1}·C(n, r)/e_r (since
+    e_{r+1} ≥ λ_1⋯λ_{r+1} and e_r ≤ C(n, r)·λ_1⋯λ_r). `arb_mat.eig` is the fallback when q has clustered roots.
+    """
+    n = len(e)
+    r = 0
+    while r < n and e[r] > 0:
+        r += 1
+    try:
+        if r:
+            q = flint.acb_poly([e[r - j - 1] * (-1) ** (r - j) if j < r else flint.arb(1) for j in range(r + 1)])
+            tol = (abs(e[0]).upper() + 1) * flint.arb(2) ** (64 - flint.ctx.prec)
+            roots = [z.real for z in q.roots(tol=tol)]
+        else:
+            roots = []
+    except ValueError:
+        try:
+            return [z.real for z in G.eig(multiple=True)]
+        except ValueError:  # clustered eigenvalues arb cannot isolate: midpoint eigenvalues, no radius
+            return _approximate_eigenvalues(G, 0)
+    if r < n:
+        bound = abs(e[r]).upper() * comb(n, r) / (e[r - 1].lower() if r else flint.arb(1))
+        rest = [flint.arb(0, bound)] * (n - r) if bound > 0 else [flint.arb(0)] * (n - r)
+    else:
+        rest = []
+    return roots + rest
 
 
 def _balls(M: Matrix, dps: int) -> tuple[list[Any], list[Any], list[Any]]:
@@ -130,10 +164,7 @@ def _balls(M: Matrix, dps: int) -> tuple[list[Any], list[Any], list[Any]]:
             root = _sqrt_nonneg(disc)
             lams = [(e[0] + root) / 2, (e[0] - root) / 2]
         else:
-            try:
-                lams = [z.real for z in G.eig(multiple=True)]
-            except ValueError:  # clustered eigenvalues arb cannot isolate: midpoint eigenvalues, no radius
-                lams = _approximate_eigenvalues(G, dps)
+            lams = _eigenvalues(G, e)
         sigmas = sorted((_sqrt_nonneg(lam) for lam in lams), key=lambda b: b.mid(), reverse=True)
         return sigmas, e, bounds
     finally:

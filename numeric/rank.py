@@ -79,7 +79,8 @@ def hp_evidence(M: Matrix, dps: int = 50) -> RankEvidence:
     if not h.certified:
         extra["digits_to_certify"] = h.digits_needed
     return RankEvidence(h.rank, "arb ball arithmetic: Gram eigenvalues and Cauchy–Binet certificate", False,
-                        f"dps={dps} (σ resolved to 10^-{2 * dps} of σ₁)", [s.mid() for s in h.singular_values], extra=extra)
+                        f"dps={dps} (σ resolved to 10^-{2 * dps} of σ₁)", [s.mid() for s in h.singular_values],
+                        extra=extra)
 
 
 def _tolerance(sigmas: list, unit: float, scale: float, scale_kind: str, method: str, precision: str
