@@ -7,8 +7,9 @@
    (target ≥ 10×);
 3. float validation of N = 100,000 tracks × 10 views (`float_point_verdicts`) against a per-track loop of
    `numpy.linalg.matrix_rank` on the same matrices (target ≥ 10×);
-4. per k, how often `numpy.linalg.matrix_rank` (default tolerance), this engine's float verdict and its dps-50
-   verdict are wrong on the near-degenerate families (`moved-*`: one image moved by 10⁻ᵏ; `near-*`: 10⁻ᵏ off a
+4. per k, how often `numpy.linalg.matrix_rank` (default tolerance) and this engine's float verdict — both on M
+   built from the inputs rounded to float64 — and its dps-50 verdict (on the exact data) are wrong on the
+   near-degenerate families (`moved-*`: one image moved by 10⁻ᵏ; `near-*`: 10⁻ᵏ off a
    degeneracy), exact rationals, S seeds each.
 """
 
@@ -24,17 +25,17 @@ import numpy as np
 from flint import fmpq
 
 from mvrank.geometry import Camera
-from mvrank.matrix import m_lp, m_p
+from mvrank.matrix import m_lp, m_p, multiple_view_matrix
 from mvrank.numbers import to_float
 from mvrank.numeric import scenes
 from mvrank.numeric.batch import exact_point_ranks, float_point_verdicts
-from mvrank.numeric.floatrank import data_scale
+from mvrank.numeric.floatrank import data_scale, float_inputs
 from mvrank.numeric.highprec import hp_rank
 from mvrank.numeric.rank import exact_rank, float_evidence
 from mvrank.numeric.scenes import generate
 
 
-def best(fn, repeat: int = 3) -> float:
+def best(fn, repeat: int = 7) -> float:
     times = []
     for _ in range(repeat):
         t = time.perf_counter()
@@ -137,7 +138,7 @@ def part4(seeds: int) -> None:
                 M = scene.matrix()
                 truth = exact_rank(M)
                 assert truth == scene.expected_rank
-                fl = [[to_float(e) for e in row] for row in M]
+                fl = multiple_view_matrix(*float_inputs(scene.d1, scene.rows, scene.motions, scene.plane))
                 n += 1
                 wrong["numpy"] += int(np.linalg.matrix_rank(np.array(fl)) != truth)
                 fe = float_evidence(fl, data_scale(scene.d1, scene.rows, scene.motions, scene.plane))

@@ -145,6 +145,21 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     return 1 if result["counterexamples"] or result["unexpected"] else 0
 
 
+def _cmd_plot(args: argparse.Namespace) -> int:
+    try:
+        from mvrank.numeric.plots import plot_near
+    except ImportError:  # pragma: no cover - matplotlib is an optional extra
+        print("mvrank plot: needs matplotlib: pip install 'mvrank[plots]'", file=sys.stderr)
+        return 2
+    try:
+        path = plot_near(args.kind, args.out, args.seed)
+    except ValueError as exc:
+        print(f"mvrank plot: {exc}", file=sys.stderr)
+        return 2
+    print(f"wrote {path}")
+    return 0
+
+
 def _positive(text: str) -> int:
     try:
         value = int(text)
@@ -201,6 +216,12 @@ def parser() -> argparse.ArgumentParser:
     wp.add_argument("--float", action="store_true", help="decide in float64 with the tolerance model")
     w.add_argument("--out", metavar="FILE", help="JSON result (default sweep-CLAIM-seedS.json)")
     w.set_defaults(run=_cmd_sweep)
+
+    g = sub.add_parser("plot", help="singular values against the distance 10^-k to a degeneracy, per precision")
+    g.add_argument("kind", help="a near family: near-point-on-baseline, moved-points, …")
+    g.add_argument("--out", default="near.png", metavar="FILE.png")
+    g.add_argument("--seed", type=int, default=0)
+    g.set_defaults(run=_cmd_plot)
     return p
 
 

@@ -64,6 +64,17 @@ def _data_scale(d1: Feature, rows: Sequence[Sequence[Feature]], motions: Sequenc
     return math.sqrt(total)
 
 
+def float_inputs(d1: Feature, rows: Sequence[Sequence[Feature]], motions: Sequence[Camera],
+                 plane: Sequence[Any] | None = None):
+    """The inputs of eq. (50) rounded to float64 — what another implementation would hold."""
+    def feat(f: Feature) -> Feature:
+        return Feature(f.kind, [to_float(c) for c in f.vector])
+
+    return (feat(d1), [[feat(f) for f in group] for group in rows],
+            [Camera([[to_float(e) for e in r] for r in c.R], [to_float(t) for t in c.T]) for c in motions],
+            None if plane is None else [to_float(c) for c in plane])
+
+
 def float_singular_values(M: Matrix | np.ndarray) -> np.ndarray:
     A = np.asarray(M, dtype=float)
     if not np.all(np.isfinite(A)):

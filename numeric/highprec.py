@@ -10,8 +10,8 @@ At `dps` digits:
   `tests/test_numeric_engine.py` checks agreement).
 - **the rank certificate**: the coefficients of the characteristic polynomial of MᵀM are (up to sign)
   e_k = Σ (k×k minors of M)² (Cauchy–Binet). rank ≥ k is certified when the ball of e_k lies in (0, ∞).
-  A k×k minor is an integer over the product of its rows' denominators, so a nonzero e_k is at least 1/P_k²
-  (P_k the product of the k largest row denominators): rank < k is certified when |e_k| < 1/P_k². The rank
+  A k×k minor is an integer over den^k (den the common denominator of the entries), so a nonzero e_k is at least
+  1/den^{2k}: rank < k is certified when |e_k| < 1/den^{2k}. The rank
   is `certified` when both ends meet. The zero certificate needs more digits as the numbers grow (the evidence
   says about how many); short of it, **the gap rule at dps digits** decides: rank r when σ_{r+1}'s ball holds
   0 and lies below 10⁻ᵈᵖˢ·σ₁ while σ_r is certified above ten times that (reported with `certified: false`).
@@ -84,17 +84,6 @@ def _sqrt_nonneg(lam: Any) -> Any:
     return flint.arb(root / 2, root / 2)
 
 
-def _row_denominators(rows: list[list[flint.fmpq]]) -> list[Any]:
-    """d_r = lcm of the denominators in row r."""
-    out = []
-    for row in rows:
-        d = row[0].q
-        for e in row[1:]:
-            d = d.lcm(e.q)
-        out.append(d)
-    return out
-
-
 def _approximate_eigenvalues(G: Any, dps: int) -> list[Any]:
     """Eigenvalues of the midpoint of G by mpmath (used only for display when arb cannot isolate them; the
     rank certificate never depends on them). Returned as exact balls of radius 0 — marked by the caller."""
@@ -140,13 +129,15 @@ def _eigenvalues(G: Any, e: list[Any]) -> list[Any]:
 def _balls(M: Matrix, dps: int) -> tuple[list[Any], list[Any], list[Any]]:
     """Singular values of M (largest first), e_1 … e_n of M and the zero bounds 1/P_k², as balls.
 
-    e_k = Σ (k×k minors of M)² (Cauchy–Binet: the coefficients of the characteristic polynomial of MᵀM). A k×k
-    minor of M is an integer over the product of its rows' denominators d_r, so a nonzero one is at least
-    1/P_k in size, P_k the product of the k largest d_r: e_k < 1/P_k² proves e_k = 0.
+    e_k = Σ (k×k minors of M)² (Cauchy–Binet: the coefficients of the characteristic polynomial of MᵀM). With
+    den the common denominator of the entries, a k×k minor of M is an integer over den^k, so a nonzero one is
+    at least 1/den^k in size: e_k < 1/den^{2k} proves e_k = 0.
     """
-    rows = M if all(isinstance(e, flint.fmpq) for row in M for e in row) else [[to_fmpq(e) for e in r] for r in M]
-    Q = flint.fmpq_mat(rows)
-    dens = sorted(_row_denominators(rows), reverse=True)
+    try:
+        Q = flint.fmpq_mat(M)  # rationals and integers go straight in
+    except TypeError:
+        Q = flint.fmpq_mat([[to_fmpq(e) for e in r] for r in M])
+    den = Q.numer_denom()[1]  # every row's denominator divides the common one
     old = flint.ctx.prec
     try:
         flint.ctx.prec = 4 * _bits(dps) + 64
@@ -156,8 +147,8 @@ def _balls(M: Matrix, dps: int) -> tuple[list[Any], list[Any], list[Any]]:
         coeffs = G.charpoly().coeffs()  # c_0 + … + x^n with c_{n−k} = (−1)^k e_k
         e = [coeffs[n - k] * (-1) ** k for k in range(1, n + 1)]
         bounds, P = [], flint.fmpz(1)
-        for k in range(1, n + 1):
-            P *= dens[k - 1] if k <= len(dens) else 1
+        for _ in range(n):
+            P *= den
             bounds.append(flint.arb(1) / flint.arb(P * P))
         if n == 2:  # closed form: λ = (e_1 ± √(e_1² − 4e_2)) / 2
             disc = e[0] * e[0] - 4 * e[1]
