@@ -18,6 +18,7 @@ from mvrank.errors import InputError, MvrankError
 from mvrank.numbers import to_float
 from mvrank.numeric.floatrank import data_scale
 from mvrank.numeric.verdict import rank_verdict
+from mvrank.output import write_atomically
 from mvrank.scene import Scene, load_scene
 
 
@@ -137,8 +138,6 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
         print(f"mvrank sweep: {exc}", file=sys.stderr)
         return 2
     out = args.out or f"sweep-{args.claim}-seed{args.seed}.json"
-    from mvrank.symbolic.derive_command import write_atomically
-
     write_atomically(out, sweep.render_json(result))
     print(sweep.table(result))
     print(f"wrote {out}: {result['counterexamples']} counterexamples, {result['unexpected']} unexpected")

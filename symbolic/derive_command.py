@@ -3,13 +3,11 @@
 from __future__ import annotations
 
 import argparse
-import os
 import sys
-import tempfile
-from pathlib import Path
 
 from mvrank.errors import InputError
 from mvrank.matrix import Pattern
+from mvrank.output import write_atomically
 from mvrank.symbolic.families import FAMILIES, derive
 from mvrank.symbolic.report import estimate, identity_lines, summary_table
 from mvrank.symbolic.structure import structures
@@ -30,19 +28,6 @@ def _fixed_cameras(path: str, views: int) -> dict:
     if scene.m != views:
         raise InputError("--cameras-from", f"the scene has {scene.m} views, the derivation {views}")
     return camera_values(scene.cameras)
-
-
-def write_atomically(path: str, text: str) -> None:
-    """Write `text` to `path` through a temporary file in the same folder, so no half-written file is left."""
-    target = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=target.parent if str(target.parent) else ".", prefix=f".{target.name}.")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def run(args: argparse.Namespace) -> int:

@@ -62,3 +62,16 @@ def test_sweep_refusals(capsys, tmp_path, args, message):
     assert main([*args, "--out", str(tmp_path / "x.json")]) == 2
     assert message in capsys.readouterr().err
     assert not (tmp_path / "x.json").exists()
+
+
+def test_written_files_get_the_usual_permissions(tmp_path):
+    import os
+
+    from mvrank.output import write_atomically
+
+    target = tmp_path / "out.json"
+    write_atomically(target, "{}\n")
+    mask = os.umask(0)
+    os.umask(mask)
+    assert target.stat().st_mode & 0o777 == 0o666 & ~mask
+    assert [p.name for p in tmp_path.iterdir()] == ["out.json"]
