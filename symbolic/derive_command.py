@@ -55,8 +55,8 @@ def run(args: argparse.Namespace) -> int:
     if pattern is not None and args.family not in ("minors", "planar", "four-view"):
         return _fail(f"{args.family} has a fixed matrix; --pattern applies to minors, planar and four-view")
     est = estimate(args.family, views, pattern)
-    if est.terms > args.max_terms:
-        return _fail(f"refusing: {est.text()}, more than --max-terms {args.max_terms:,}; "
+    if est.terms > args.max_terms or est.seconds > 3600:
+        return _fail(f"refusing: {est.text()}, more than --max-terms {args.max_terms:,} or an hour; "
                      "ask for fewer views, or raise --max-terms if this machine can take it")
     try:
         fixed = _fixed_cameras(args.cameras_from, views) if args.cameras_from else None

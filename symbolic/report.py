@@ -21,6 +21,7 @@ from mvrank.symbolic.symbols import polynomial_ring, symbol_names, symbolic_inpu
 from mvrank.theorem import theorem_case
 
 BYTES_PER_TERM = 48  # coefficient + packed exponents in python-flint, measured roughly on these rings
+SECONDS_PER_TERM = 1e-6  # ~0.5 µs per expanded term measured by benchmarks/bench_minors.py, doubled for safety
 
 
 @dataclass(frozen=True)
@@ -36,9 +37,13 @@ class Estimate:
     def bytes(self) -> int:
         return self.terms * BYTES_PER_TERM
 
+    @property
+    def seconds(self) -> float:
+        return self.terms * SECONDS_PER_TERM
+
     def text(self) -> str:
         return (f"about {self.minors:,} candidate minors of at most {self.max_terms_per_minor:,} terms each "
-                f"(≤ {self.terms:,} terms, ≤ {self.bytes / 2**30:.1f} GiB)")
+                f"(≤ {self.terms:,} terms, ≤ {self.bytes / 2**30:.1f} GiB, ≤ {self.seconds / 60:.0f} min)")
 
 
 def estimate(family: str, views: int | None = None, pattern: Pattern | None = None) -> Estimate:
