@@ -92,8 +92,8 @@ def reading(pattern: Pattern, rank: int) -> str:
     if name == "M_lp" and rank == 1:
         return prefix + ("rank(M_lp) = 1: the point-line incidence is lost (Section 5.2, case (b), Fig. 10). "
                          "Note: the paper's reading (centres on the plane through o_1 normal to l_1, R_i⁻¹x_i "
-                         "parallel and orthogonal to l_1) is not sufficient for rank 1; mvrank's test table has "
-                         "a rank-2 witness")
+                         "parallel and orthogonal to l_1) is not sufficient for rank 1: the generator kind "
+                         "m-lp-paper-reading is a rank-2 witness")
     if case is CASE_51:
         return prefix + ("rank 1 in case (51): a degenerate configuration in which the point-line incidence "
                          "no longer holds (Section 5.2, case (b))")

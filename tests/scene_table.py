@@ -10,14 +10,14 @@ import random
 from flint import fmpq
 
 from mvrank.geometry import Camera, cayley_rotation
-from mvrank.linalg import cross, dot, matvec
+from mvrank.linalg import cross, dot
 from mvrank.matrix import line, point
 from mvrank.numeric import scenes
 
 
 def _centred(rng, centre):
-    R = cayley_rotation(scenes.vector(rng, 3, nonzero=False))
-    return Camera(R, [-t for t in matvec(R, centre)])
+    """A random rotation with optical centre `centre` (numeric.scenes.camera_at)."""
+    return scenes.camera_at(cayley_rotation(scenes.vector(rng, 3, nonzero=False)), centre)
 
 
 def generic_points(rng, m=4):
