@@ -84,14 +84,22 @@ def _sqrt_nonneg(lam: Any) -> Any:
     return flint.arb(root / 2, root / 2)
 
 
-def _approximate_eigenvalues(G: Any, dps: int) -> list[Any]:
-    """Eigenvalues of the midpoint of G by mpmath (used only for display when arb cannot isolate them; the
-    rank certificate never depends on them). Returned as exact balls of radius 0 — marked by the caller."""
-    dps = max(dps, 60)
-    with mpmath.workdps(4 * dps + 20):
-        A = mpmath.matrix([[mpmath.mpf(G[i, j].mid().str(4 * dps + 20, radius=False)) for j in range(G.ncols())]
-                           for i in range(G.nrows())])
-        return [flint.arb(mpmath.nstr(v, 4 * dps + 10)) for v in mpmath.eigsy(A, eigvals_only=True)]
+def _approximate_eigenvalues(G: Any) -> list[Any]:
+    """Eigenvalue balls of G when arb cannot isolate them (clusters): mpmath's eigenvalues of the midpoint of G at
+    the working precision, widened by n·max(radius of G's entries) (Weyl: the symmetric G moves its eigenvalues by
+    at most ‖G − mid G‖₂) plus the midpoint computation's own error."""
+    n = G.nrows()
+    digits = int(flint.ctx.prec * math.log10(2)) + 10
+    spread = flint.arb(0)
+    for r in range(n):
+        for c in range(n):
+            spread = spread.union(flint.arb(G[r, c].rad()))
+    with mpmath.workdps(digits):
+        A = mpmath.matrix([[mpmath.mpf(G[r, c].mid().str(digits, radius=False)) for c in range(n)]
+                           for r in range(n)])
+        values = [flint.arb(mpmath.nstr(v, digits)) for v in mpmath.eigsy(A, eigvals_only=True)]
+    return [flint.arb(v.mid(), n * spread.upper() + abs(v.mid()) * flint.arb(10) ** (20 - digits) + v.rad())
+            for v in values]
 
 
 def _eigenvalues(G: Any, e: list[Any]) -> list[Any]:
@@ -117,7 +125,7 @@ def _eigenvalues(G: Any, e: list[Any]) -> list[Any]:
         try:
             return [z.real for z in G.eig(multiple=True)]
         except ValueError:  # clustered eigenvalues arb cannot isolate: midpoint eigenvalues, no radius
-            return _approximate_eigenvalues(G, 0)
+            return _approximate_eigenvalues(G)
     if r < n:
         bound = abs(e[r]).upper() * comb(n, r) / (e[r - 1].lower() if r else flint.arb(1))
         rest = [flint.arb(0, bound)] * (n - r) if bound > 0 else [flint.arb(0)] * (n - r)

@@ -155,3 +155,24 @@ def test_mpmath_reference_is_slow_but_agrees():
     ref = mpmath_singular_values(m_p(xs, cams[1:]), 30)
     assert float(ref[1]) < 1e-25 * float(ref[0])
     assert isinstance(ref[0], mpmath.mpf)
+
+
+def test_clustered_singular_values_keep_enclosures():
+    """Equal singular values (a squareful characteristic polynomial) and the mpmath fallback both enclose the truth."""
+    import flint
+
+    from mvrank.numeric.highprec import _approximate_eigenvalues
+
+    M = [[fmpq(int(i == j)) for j in range(4)] for i in range(4)] + [[fmpq(0)] * 4]
+    h = hp_rank(M, 30)
+    assert (h.rank, h.certified) == (4, True)
+    assert all(s.contains(1) for s in h.singular_values)
+    old = flint.ctx.prec
+    try:
+        flint.ctx.prec = 300
+        G = flint.arb_mat([[2, 1, 0], [1, 2, 0], [0, 0, 0]]) * flint.arb(1, 1e-60)
+        balls = sorted(_approximate_eigenvalues(G), key=lambda b: b.mid())
+        assert [b.contains(v) for b, v in zip(balls, (0, 1, 3), strict=True)] == [True, True, True]
+        assert all(b.rad() < 1e-50 for b in balls)
+    finally:
+        flint.ctx.prec = old
