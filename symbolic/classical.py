@@ -133,51 +133,50 @@ def match(cs: ConstraintSet, fixed: dict[str, Any] | None = None) -> list[Identi
 
 
 def _bilinear(cs: ConstraintSet, v: _Vars) -> list[Identity]:
+    def form(m: Minor, i: int, j: int) -> tuple[str, Any]:
+        if i == j:
+            return f"x_{i}ᵀ T̂_{i} R_{i} x_1", essential_form(v, i)
+        a, b = _pair(m)
+        Ts = trifocal(v.R(i), v.T(i), v.R(j), v.T(j))
+        ppp = matmul(matmul(hat(v.x(i)), contract(Ts, v.x(1))), hat(v.x(j)))
+        return f"[x̂_{i} (Σ_k x_1k T_k) x̂_{j}]_({a.row + 1},{b.row + 1})", ppp[a.row][b.row]
+
+    return _each_pair(cs, form)
+
+
+def _each_pair(cs: ConstraintSet, form: Callable[[Minor, int, int], tuple[str, Any]]) -> list[Identity]:
+    """Match every 2×2 minor with rows from views i, j against `form(minor, i, j)` = (name, classical form)."""
     out = []
     for n, m in enumerate(cs.minors):
         a, b = _pair(m)
-        if a.view == b.view:
-            out.append(_multiple(cs, n, f"x_{a.view}ᵀ T̂_{a.view} R_{a.view} x_1", essential_form(v, a.view)))
-        else:
-            Ts = trifocal(v.R(a.view), v.T(a.view), v.R(b.view), v.T(b.view))
-            ppp = matmul(matmul(hat(v.x(a.view)), contract(Ts, v.x(1))), hat(v.x(b.view)))
-            out.append(_multiple(cs, n, f"[x̂_{a.view} (Σ_k x_1k T_k) x̂_{b.view}]_({a.row + 1},{b.row + 1})",
-                                 ppp[a.row][b.row]))
+        out.append(_multiple(cs, n, *form(m, a.view, b.view)))
     return out
 
 
 def _line_rotation(cs: ConstraintSet, v: _Vars) -> list[Identity]:
-    out = []
-    for n, m in enumerate(cs.minors):
-        a, b = _pair(m)
-        i, j = a.view, b.view
+    def form(m: Minor, i: int, j: int) -> tuple[str, Any]:
         eq25 = dot(matmul([v.l(i)], matmul(v.R(i), hat(v.l(1))))[0], matvec(transpose(v.R(j)), v.l(j)))
-        out.append(_multiple(cs, n, f"l_{i}ᵀ R_{i} l̂_1 R_{j}ᵀ l_{j} (25)", eq25))
-    return out
+        return f"l_{i}ᵀ R_{i} l̂_1 R_{j}ᵀ l_{j} (25)", eq25
+
+    return _each_pair(cs, form)
 
 
 def _line_trilinear(cs: ConstraintSet, v: _Vars) -> list[Identity]:
-    out = []
-    for n, m in enumerate(cs.minors):
-        a, b = _pair(m)
-        i, j = a.view, b.view
+    def form(m: Minor, i: int, j: int) -> tuple[str, Any]:
         c = m.cols[0]
         Ts = trifocal(v.R(i), v.T(i), v.R(j), v.T(j))
         w = [dot(v.l(i), matvec(Ts[k], v.l(j))) for k in range(3)]
-        lll = cross(w, v.l(1))
-        out.append(_multiple(cs, n, f"((l_{i}ᵀ T_k l_{j})_k × l_1)_{c + 1}", lll[c]))
-    return out
+        return f"((l_{i}ᵀ T_k l_{j})_k × l_1)_{c + 1}", cross(w, v.l(1))[c]
+
+    return _each_pair(cs, form)
 
 
 def _point_line_line(cs: ConstraintSet, v: _Vars) -> list[Identity]:
-    out = []
-    for n, m in enumerate(cs.minors):
-        a, b = _pair(m)
-        i, j = a.view, b.view
+    def form(m: Minor, i: int, j: int) -> tuple[str, Any]:
         Ts = trifocal(v.R(i), v.T(i), v.R(j), v.T(j))
-        pll = dot(v.l(i), matvec(contract(Ts, v.x(1)), v.l(j)))
-        out.append(_multiple(cs, n, f"l_{i}ᵀ (Σ_k x_1k T_k) l_{j} (41)", pll))
-    return out
+        return f"l_{i}ᵀ (Σ_k x_1k T_k) l_{j} (41)", dot(v.l(i), matvec(contract(Ts, v.x(1)), v.l(j)))
+
+    return _each_pair(cs, form)
 
 
 def _pi_H(v: _Vars, i: int) -> list:
