@@ -13,7 +13,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from mvrank.linalg import Matrix, Scalar, Vector, det3, identity, inverse, matmul, zero_like
+from mvrank.linalg import Matrix, Scalar, Vector, identity, inverse, matmul, zero_like
 
 
 def hat(u: Sequence[Scalar]) -> Matrix:
@@ -120,11 +120,6 @@ def normalize_cameras(cameras: Sequence[Camera]) -> tuple[list[Camera], Frame]:
         return list(cameras), frame
     frame = reference_frame(first)
     return [frame.camera(c) for c in cameras], frame
-
-
-def is_invertible3(a: Sequence[Sequence[Scalar]]) -> bool:
-    """det(a) ≠ 0 (exact for exact scalars)."""
-    return det3(a) != 0
 
 
 def _one(x: Scalar) -> Scalar:

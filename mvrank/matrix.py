@@ -125,14 +125,6 @@ def d1_block(f: Feature) -> Matrix:
     return [[c] for c in f.vector] if f.kind == "point" else hat(f.vector)
 
 
-def d_perp_block(features: Sequence[Feature]) -> Matrix:
-    """D_i^⊥: x̂_i (3 rows) for a point, l_iᵀ (1 row) for a line, stacked in the given order."""
-    rows: Matrix = []
-    for f in features:
-        rows.extend(hat(f.vector) if f.kind == "point" else [list(f.vector)])
-    return rows
-
-
 def _d_perp_times(features: Sequence[Feature], cols: Sequence[Vector]) -> Matrix:
     """D^⊥ [c_1 … c_k] without forming x̂: x̂ c = x × c, l ᵀc = l · c (the same products, fewer operations)."""
     rows: Matrix = []

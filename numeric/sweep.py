@@ -22,7 +22,6 @@ the same JSON.
 from __future__ import annotations
 
 import json
-import os
 from collections.abc import Callable, Iterable
 from concurrent.futures import Executor, Future
 from dataclasses import dataclass
@@ -217,7 +216,3 @@ def table(result: dict[str, Any]) -> str:
              "  ".join("-" * w for w in widths)]
     lines += ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)) for r in rows]
     return "\n".join(lines)
-
-
-def default_workers() -> int:
-    return max(1, min(2, os.cpu_count() or 1))

@@ -22,8 +22,6 @@ from mvrank.matrix import Pattern
 from mvrank.numeric.rank import RankEvidence, exact_evidence, float_evidence, hp_evidence, mpmath_evidence
 from mvrank.theorem import instance_equation, instance_name, reading, theorem_case
 
-VERDICTS = ("holds", "violated", "degenerate", "undecided")
-
 
 @dataclass(frozen=True)
 class Verdict:
