@@ -25,11 +25,11 @@ import numpy as np
 from flint import fmpq
 
 from mvrank.geometry import Camera
-from mvrank.matrix import m_lp, m_p, multiple_view_matrix
+from mvrank.matrix import m_lp, m_p
 from mvrank.numbers import to_float
 from mvrank.numeric import scenes
 from mvrank.numeric.batch import exact_point_ranks, float_point_verdicts
-from mvrank.numeric.floatrank import data_scale, float_inputs
+from mvrank.numeric.floatrank import float_matrix
 from mvrank.numeric.highprec import hp_rank
 from mvrank.numeric.rank import exact_rank, float_evidence
 from mvrank.numeric.scenes import generate
@@ -138,10 +138,10 @@ def part4(seeds: int) -> None:
                 M = scene.matrix()
                 truth = exact_rank(M)
                 assert truth == scene.expected_rank
-                fl = multiple_view_matrix(*float_inputs(scene.d1, scene.rows, scene.motions, scene.plane))
+                fl, scale = float_matrix(scene.d1, scene.rows, scene.motions, scene.plane)
                 n += 1
                 wrong["numpy"] += int(np.linalg.matrix_rank(np.array(fl)) != truth)
-                fe = float_evidence(fl, data_scale(scene.d1, scene.rows, scene.motions, scene.plane))
+                fe = float_evidence(fl, scale)
                 undecided["float"] += fe.rank is None
                 wrong["float"] += fe.rank is not None and fe.rank != truth
                 h = hp_rank(M, 50)

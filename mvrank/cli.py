@@ -15,8 +15,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from mvrank.errors import InputError, MvrankError
-from mvrank.numbers import to_float
-from mvrank.numeric.floatrank import data_scale
+from mvrank.numeric.floatrank import float_matrix
 from mvrank.numeric.verdict import rank_verdict
 from mvrank.output import write_atomically
 from mvrank.scene import Scene, load_scene
@@ -28,17 +27,16 @@ def check_scene(scene: Scene, dps: int | None = None, force_float: bool = False)
     Exact scenes are decided exactly, or with certified ball arithmetic at `dps` digits, or (`force_float`)
     in float64; scenes holding floats always get the float64 verdict of the tolerance model.
     """
-    M = scene.matrix()
     notes = []
+    scale = None
     if scene.exact and not force_float:
         precision: str | int = "exact" if dps is None else dps
-    else:
+        M = scene.matrix()
+    else:  # floats in the scene, or exact data decided in float64 on purpose: M from float64 inputs
         precision = "float"
-        if scene.exact:  # exact data, decided in float64 on purpose
-            M = [[to_float(e) for e in row] for row in M]
-        elif dps is not None:
+        M, scale = float_matrix(scene.d1, scene.rows, scene.cameras[1:], scene.plane)
+        if not scene.exact and dps is not None:
             notes.append("--dps ignored: the scene's numbers are floats, so the float64 tolerance model applies")
-    scale = data_scale(scene.d1, scene.rows, scene.cameras[1:], scene.plane) if precision == "float" else None
     verdict = rank_verdict(M, scene.pattern, precision, scale)
     report = {"scene": scene.name, **verdict.to_json()}
     if notes:

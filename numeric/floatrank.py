@@ -75,6 +75,14 @@ def float_inputs(d1: Feature, rows: Sequence[Sequence[Feature]], motions: Sequen
             None if plane is None else [to_float(c) for c in plane])
 
 
+def float_matrix(d1: Feature, rows: Sequence[Sequence[Feature]], motions: Sequence[Camera],
+                 plane: Sequence[Any] | None = None) -> tuple[Matrix, float]:
+    """M (eq. 50) built from the inputs rounded to float64, and the data scale of the tolerance model."""
+    from mvrank.matrix import multiple_view_matrix
+
+    return multiple_view_matrix(*float_inputs(d1, rows, motions, plane)), data_scale(d1, rows, motions, plane)
+
+
 def float_singular_values(M: Matrix | np.ndarray) -> np.ndarray:
     A = np.asarray(M, dtype=float)
     if not np.all(np.isfinite(A)):

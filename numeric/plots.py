@@ -13,8 +13,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from mvrank.matrix import multiple_view_matrix
-from mvrank.numeric.floatrank import GAMMA, UNIT, data_scale, float_inputs, float_singular_values
+from mvrank.numeric.floatrank import GAMMA, UNIT, float_matrix, float_singular_values
 from mvrank.numeric.highprec import hp_rank
 from mvrank.numeric.scenes import KINDS, generate
 from mvrank.theorem import theorem_case
@@ -32,10 +31,9 @@ def near_curves(kind: str, seed: int = 0, ks: range = range(1, 61)) -> dict[str,
         upper = theorem_case(scene.pattern).upper
         index = upper if scene.expected_rank > upper else scene.expected_rank - 1  # the σ that decides
         M = scene.matrix()
-        fl = multiple_view_matrix(*float_inputs(scene.d1, scene.rows, scene.motions, scene.plane))
+        fl, scale = float_matrix(scene.d1, scene.rows, scene.motions, scene.plane)  # scale: everything relative
         sig = float_singular_values(fl)
         h = hp_rank(M, 50)
-        scale = data_scale(scene.d1, scene.rows, scene.motions, scene.plane)  # everything relative to the data
         out["k"].append(k)
         out["float_sigma"].append(float(sig[index]) / scale if index < len(sig) else 0.0)
         out["float_delta"].append(GAMMA * UNIT)

@@ -99,19 +99,17 @@ def _precision(dps: int | None, use_float: bool) -> str | int:
 def check_chunk(kinds: list[str], seed: int, start: int, stop: int, dps: int | None, use_float: bool
                 ) -> list[dict[str, Any]]:
     """Decide scenes start…stop−1 (the unit of work sent to an executor)."""
-    from mvrank.numbers import to_float
-    from mvrank.numeric.floatrank import data_scale
+    from mvrank.numeric.floatrank import float_matrix
 
     out = []
     precision = _precision(dps, use_float)
     for index in range(start, stop):
         kind, s, m, params = scene_args(kinds, seed, index)
         scene = generate(kind, s, m, **params)
-        M = scene.matrix()
-        scale = None
         if precision == "float":
-            M = [[to_float(e) for e in row] for row in M]
-            scale = data_scale(scene.d1, scene.rows, scene.motions, scene.plane)
+            M, scale = float_matrix(scene.d1, scene.rows, scene.motions, scene.plane)
+        else:
+            M, scale = scene.matrix(), None
         v = rank_verdict(M, scene.pattern, precision, scale)
         case = theorem_case(scene.pattern)
         corresponding = scene.expected_rank <= case.upper  # mismatched and moved scenes are built above it
