@@ -1,106 +1,86 @@
 """The ``mvrank`` command: one subcommand per job, each a thin call into a room.
 
-``mvrank check SCENE... [--json] [--dps N | --float]`` builds M (eq. 50) for each scene's pattern and
-reports its instance, Theorem 1's case, shape, rank, bounds and verdict with the evidence. Bad input
-prints one line ``FIELD: what was wrong`` per file and exits with status 2, before any report is printed.
-Exit status 1 means a scene's ``expect`` block disagreed with the verdict.
+``mvrank check SCENE|DIR|FILE.jsonl... [--json] [--dps N | --float] [--workers W] [--out FILE]`` builds M
+(eq. 50) for each scene's pattern and streams its instance, Theorem 1's case, shape, rank, bounds and verdict with
+the evidence (`mvrank.checking`). Bad input prints one line ``FILE: FIELD: what was wrong`` (``FILE:LINE: …``
+in a JSON Lines file) on standard error; every good scene is still checked. Exit status: 0 when every scene was
+checked and met its ``expect`` block, 1 when some verdict differed from it, 2 when some input was bad.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
+import contextlib
 import sys
-from collections.abc import Sequence
-from typing import Any
+from collections.abc import Iterable, Iterator, Sequence
+from typing import Any, TextIO
 
-from mvrank.errors import InputError, MvrankError
-from mvrank.numeric.floatrank import float_matrix
-from mvrank.numeric.verdict import rank_verdict
-from mvrank.output import write_atomically
-from mvrank.scene import Scene, load_scene
-
-
-def check_scene(scene: Scene, dps: int | None = None, force_float: bool = False) -> dict[str, Any]:
-    """The report of ``mvrank check`` for one scene (a JSON-ready dict).
-
-    Exact scenes are decided exactly, or with certified ball arithmetic at `dps` digits, or (`force_float`)
-    in float64; scenes holding floats always get the float64 verdict of the tolerance model.
-    """
-    notes = []
-    scale = None
-    if scene.exact and not force_float:
-        precision: str | int = "exact" if dps is None else dps
-        M = scene.matrix()
-    else:  # floats in the scene, or exact data decided in float64 on purpose: M from float64 inputs
-        precision = "float"
-        M, scale = float_matrix(scene.d1, scene.rows, scene.cameras[1:], scene.plane)
-        if not scene.exact and dps is not None:
-            notes.append("--dps ignored: the scene's numbers are floats, so the float64 tolerance model applies")
-    verdict = rank_verdict(M, scene.pattern, precision, scale)
-    report = {"scene": scene.name, **verdict.to_json()}
-    if notes:
-        report["notes"] = notes
-    if scene.exact and (scene.ground_truth_points or scene.ground_truth_lines):
-        report["ground_truth_mismatches"] = scene.ground_truth_mismatches()
-    if scene.expect:
-        got = {"rank": verdict.rank, "verdict": verdict.verdict}
-        report["expected"] = scene.expect
-        report["as_expected"] = all(got[k] == v for k, v in scene.expect.items())
-    return report
-
-
-def _table(reports: list[dict[str, Any]]) -> str:
-    head = ["file", "instance", "case", "shape", "rank", "bounds", "verdict", "exact", "expected"]
-    rows = []
-    for r in reports:
-        rows.append([
-            r["file"], r["instance"], r["case"], "×".join(map(str, r["shape"])),
-            "?" if r["rank"] is None else str(r["rank"]), "{}..{}".format(*r["bounds"]), r["verdict"],
-            "yes" if r["exact"] else "no",
-            "-" if "as_expected" not in r else ("ok" if r["as_expected"] else "MISMATCH"),
-        ])
-    widths = [max(len(h), *(len(row[i]) for row in rows)) for i, h in enumerate(head)]
-    lines = ["  ".join(h.ljust(w) for h, w in zip(head, widths, strict=True))]
-    lines.append("  ".join("-" * w for w in widths))
-    lines += ["  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)) for row in rows]
-    return "\n".join(lines)
+from mvrank import __version__, checking
+from mvrank.output import atomic_writer, write_atomically
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
-    scenes: list[tuple[str, Scene]] = []
-    errors = []
-    for path in args.scenes:
-        try:
-            scenes.append((path, load_scene(path)))
-        except InputError as exc:
-            errors.append(f"{path}: {exc}")
-    if errors:
-        print("\n".join(errors), file=sys.stderr)
+    if not args.scenes:
+        print("mvrank check: no scene given; name scene files (.json), JSON Lines files (.jsonl) or directories",
+              file=sys.stderr)
         return 2
-    reports = []
-    for path, scene in _progress(scenes, "check"):
-        try:
-            reports.append({"file": path, **check_scene(scene, dps=args.dps, force_float=args.float)})
-        except MvrankError as exc:  # e.g. float64 overflow in M: bad data, reported like bad input
-            errors.append(f"{path}: scene: {exc}")
-    if errors:
-        print("\n".join(errors), file=sys.stderr)
+    if args.workers < 1:
+        print("mvrank check: --workers must be at least 1", file=sys.stderr)
         return 2
-    if args.json:
-        out: Any = reports[0] if len(reports) == 1 else reports
-        print(json.dumps(out, indent=2, ensure_ascii=False))
+    files = checking.scene_files(args.scenes)
+    one = len(files) == 1 and files[0].error is None and not files[0].path.endswith(checking.JSON_LINES)
+    form: checking.Form = ("json" if one else "jsonl") if args.json else "table"
+    opts = checking.Options(args.dps, args.float, form, checking.label_width(files))
+    outcomes = checking.run(checking.sources(files), opts, args.workers)
+    bad = mismatched = written = 0
+    with _report(args.out) as out, _progress(outcomes, None if any(
+            f.path.endswith(checking.JSON_LINES) for f in files) else len(files)) as (shown, emit):
+        for outcome in shown:
+            if outcome.error is not None:
+                bad += 1
+                emit(outcome.error, sys.stderr)
+                continue
+            if form == "table" and written == 0:
+                emit(checking.table_head(opts.width), out)
+            written += 1
+            mismatched += outcome.as_expected is False
+            emit(outcome.text, out)
+    if args.out:
+        print(f"wrote {args.out}: {written} report(s)" + (f", {bad} bad input(s)" if bad else ""))
+    return 2 if bad else 1 if mismatched else 0
+
+
+@contextlib.contextmanager
+def _report(path: str | None) -> Iterator[TextIO]:
+    """Standard output, or a file written atomically (nothing is left behind if the run fails)."""
+    if path is None:
+        yield sys.stdout
     else:
-        print(_table(reports))
-    return 1 if any(r.get("as_expected") is False for r in reports) else 0
+        with atomic_writer(path) as fh:
+            yield fh
 
 
-def _progress(items: Sequence, what: str):
-    try:
-        from tqdm import tqdm
-    except ImportError:  # pragma: no cover - tqdm is a dependency; keep the CLI usable without it
-        return items
-    return tqdm(items, desc=what, unit="scene", disable=None, leave=False, file=sys.stderr)
+@contextlib.contextmanager
+def _progress(items: Iterable[Any], total: int | None) -> Iterator[tuple[Iterable[Any], Any]]:
+    """`items` with a progress bar on a terminal (drawn after a second, so short runs show none), and the
+    function that prints a line without breaking the bar."""
+
+    def plain(text: str, file: TextIO) -> None:
+        print(text, file=file)
+
+    if not sys.stderr.isatty():
+        yield items, plain
+        return
+    from tqdm import tqdm
+
+    with tqdm(items, total=total, desc="check", unit="scene", delay=1.0, leave=False, file=sys.stderr) as bar:
+        def emit(text: str, file: TextIO) -> None:
+            if file.isatty() or file is sys.stderr:
+                bar.write(text, file=file)
+            else:
+                print(text, file=file)
+
+        yield bar, emit
 
 
 def _cmd_derive(args: argparse.Namespace) -> int:
@@ -170,15 +150,31 @@ def _positive(text: str) -> int:
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="mvrank", description="Rank conditions on the multiple-view matrix "
                                 "(Ma, Huang, Vidal, Košecká, Sastry, IJCV 2004).")
+    p.add_argument("--version", action="version", version=f"mvrank {__version__}")
     sub = p.add_subparsers(dest="command", required=True)
-    c = sub.add_parser("check", help="rank of M for scene files, against Theorem 1's bounds",
-                       description="Build M (eq. 50) for each scene's pattern and decide its rank: exactly for "
-                                   "exact scenes, in float64 (with singular values and tolerance) otherwise.")
-    c.add_argument("scenes", nargs="+", metavar="SCENE", help="scene file(s), format mvrank-scene/1")
-    c.add_argument("--json", action="store_true", help="print the report as JSON (one object, or a list)")
+    c = sub.add_parser(
+        "check", help="rank of M for scene files, against Theorem 1's bounds",
+        description="Build M (eq. 50) for each scene's pattern and decide its rank against Theorem 1: exactly "
+                    "(python-flint) for exact scenes, with the float64 tolerance model for scenes holding floats. "
+                    "Reports stream in input order; bad input gives one line FILE: FIELD: what on standard error "
+                    "(FILE:LINE: … in JSON Lines) and every good scene is still checked. Exit status 0: all "
+                    "checked and as expected; 1: some verdict differs from its expect block; 2: bad input.")
+    c.add_argument("scenes", nargs="*", metavar="SCENE",
+                   help="scene files (mvrank-scene/1), JSON Lines files (*.jsonl, one scene per line) or "
+                        "directories (every *.json and *.jsonl below them, sorted)")
+    c.add_argument("--json", action="store_true",
+                   help="JSON reports: one indented object for a single scene file, otherwise JSON Lines (one "
+                        "object per scene, in input order)")
     prec = c.add_mutually_exclusive_group()
-    prec.add_argument("--dps", type=_positive, help="decide with mpmath at this many digits instead")
-    prec.add_argument("--float", action="store_true", help="decide in float64 even for exact scenes")
+    prec.add_argument("--dps", type=_positive, metavar="N",
+                      help="decide exact scenes with certified ball arithmetic (python-flint arb) at N digits "
+                           "instead: certified, or undecided")
+    prec.add_argument("--float", action="store_true",
+                      help="decide in float64 with the tolerance model even for exact scenes (inputs rounded "
+                           "to float64, as another implementation would hold them)")
+    c.add_argument("--workers", type=int, default=1, metavar="W",
+                   help="check in W processes (default 1); the output is the same for every W")
+    c.add_argument("--out", metavar="FILE", help="write the report to FILE (atomically) instead of standard output")
     c.set_defaults(run=_cmd_check)
 
     d = sub.add_parser("derive", help="constraint polynomials: minors of M for a family or a pattern",

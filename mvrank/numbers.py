@@ -12,6 +12,7 @@ most `MAX_DIGITS` digits, decimal exponents of magnitude at most `MAX_EXPONENT`.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import re
@@ -21,6 +22,7 @@ import flint
 
 MAX_DIGITS = 1000
 MAX_EXPONENT = 1000
+_SMALL = 10**18  # integers below this have far fewer than MAX_DIGITS digits: no need to count them
 
 # ASCII digits and blanks only (Python's \d and \s would also take other scripts' digits and spaces).
 _RATIONAL = re.compile(r"[ ]*([+-]?)([0-9]+)[ ]*/[ ]*([0-9]+)[ ]*")
@@ -53,10 +55,12 @@ def describe(value: object) -> str:
 
 def parse_number(value: object) -> flint.fmpq | Inexact:
     """Read one scene number exactly. Raises `NumberError` with a message fit for a field path."""
+    if type(value) is str:  # the common case first: exact number strings
+        return _parse_short(value) if len(value) <= _CACHED_LENGTH else _parse_string(value)
     if isinstance(value, bool):
         raise NumberError(f"expected a number, got {describe(value)}")
     if isinstance(value, int):
-        if len(str(abs(value))) > MAX_DIGITS:
+        if not -_SMALL < value < _SMALL and len(str(abs(value))) > MAX_DIGITS:
             raise NumberError(f"integer has more than {MAX_DIGITS} digits")
         return flint.fmpq(value)
     if isinstance(value, float):
@@ -66,6 +70,16 @@ def parse_number(value: object) -> flint.fmpq | Inexact:
     if isinstance(value, str):
         return _parse_string(value)
     raise NumberError(f"expected a number, got {describe(value)}")
+
+
+# Scene files repeat their numbers (0, 1, the entries of a few rotations): short strings are parsed once per
+# process. fmpq is immutable, so sharing one is safe; errors are raised anew each time (never cached).
+_CACHED_LENGTH = 40
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _parse_short(text: str) -> flint.fmpq:
+    return _parse_string(text)
 
 
 def _parse_string(text: str) -> flint.fmpq:

@@ -15,8 +15,10 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from itertools import accumulate
 from pathlib import Path
 from typing import Any
 
@@ -105,54 +107,70 @@ def _parse_constant(text: str) -> Rejected:
 
 def read_json(path: str | Path) -> Any:
     """Read a JSON file as data, refusing NaN/Infinity, huge integers, deep nesting and oversize files."""
+    return parse_json_text(read_bytes(path))
+
+
+def read_bytes(path: str | Path) -> bytes:
+    """The bytes of a scene file, refusing files over `MAX_FILE_BYTES` (`InputError` with field ``file``)."""
     p = Path(path)
     try:
         size = p.stat().st_size
         if size > MAX_FILE_BYTES:
             raise InputError("file", f"{size} bytes, more than the limit of {MAX_FILE_BYTES}")
-        raw = p.read_bytes()
+        return p.read_bytes()
     except OSError as exc:
         raise InputError("file", f"cannot read {str(path)!r}: {exc.strerror or exc}") from None
-    return parse_json_text(raw)
 
 
-def parse_json_text(raw: bytes | str) -> Any:
+def parse_json_text(raw: bytes | str, field: str = "file") -> Any:
+    """Parse JSON text as data (numbers by `_parse_int`/`_parse_float`, NaN/Infinity refused, nesting limited).
+
+    Problems raise `InputError` on `field`: ``file``, or ``line`` for one line of a JSON Lines file (whose
+    messages give the column only).
+    """
+    return _parse(raw, field)[0]
+
+
+def _parse(raw: bytes | str, field: str) -> tuple[Any, bool]:
+    """`parse_json_text`, and whether the text holds any JSON float literal at all."""
     if isinstance(raw, bytes):
         try:
             raw = raw.decode("utf-8")
         except UnicodeDecodeError as exc:
-            raise InputError("file", f"not UTF-8 text (byte {exc.start})") from None
+            raise InputError(field, f"not UTF-8 text (byte {exc.start})") from None
     if not raw.strip():
-        raise InputError("file", "empty file, expected a JSON object")
+        raise InputError(field, f"empty {field}, expected a JSON object")
     depth = _nesting_depth(raw)
     if depth > MAX_DEPTH:
-        raise InputError("file", f"JSON nested {depth} levels deep, more than the limit of {MAX_DEPTH}")
+        raise InputError(field, f"JSON nested {depth} levels deep, more than the limit of {MAX_DEPTH}")
+    floats: list[str] = []
+
+    def parse_float(text: str) -> float | Rejected:
+        floats.append(text)
+        return _parse_float(text)
+
     try:
-        return json.loads(raw, parse_int=_parse_int, parse_float=_parse_float, parse_constant=_parse_constant)
+        obj = json.loads(raw, parse_int=_parse_int, parse_float=parse_float, parse_constant=_parse_constant)
+        return obj, bool(floats)
     except json.JSONDecodeError as exc:
-        raise InputError("file", f"invalid JSON at line {exc.lineno} column {exc.colno}: {exc.msg}") from None
+        where = f"line {exc.lineno} column {exc.colno}" if field == "file" else f"column {exc.colno}"
+        raise InputError(field, f"invalid JSON at {where}: {exc.msg}") from None
+
+
+# A JSON string (an unterminated one runs to the end of the text), or one bracket outside strings.
+_STRING = re.compile(r'"[^"\\]*(?:\\[\s\S][^"\\]*)*(?:"|\\?\Z)')
+_BRACKET = re.compile(r"[\[\]{}]")
+_STEP = {"[": 1, "{": 1, "]": -1, "}": -1}
 
 
 def _nesting_depth(text: str) -> int:
-    """Bracket depth outside strings (checked before parsing so that no parser recursion can blow up)."""
-    depth = deepest = 0
-    in_string = escaped = False
-    for ch in text:
-        if in_string:
-            if escaped:
-                escaped = False
-            elif ch == "\\":
-                escaped = True
-            elif ch == '"':
-                in_string = False
-        elif ch == '"':
-            in_string = True
-        elif ch in "[{":
-            depth += 1
-            deepest = max(deepest, depth)
-        elif ch in "]}":
-            depth -= 1
-    return deepest
+    """Bracket depth outside strings (checked before parsing so that no parser recursion can blow up).
+
+    The deepest running count of openings minus closings, strings skipped (escapes included); the regular
+    expressions do the scanning, so a 50 MB file costs well under a second.
+    """
+    steps = map(_STEP.__getitem__, _BRACKET.findall(_STRING.sub("", text)))
+    return max(accumulate(steps, initial=0))
 
 
 # --- schema -------------------------------------------------------------------------------------------
@@ -165,15 +183,20 @@ def schema() -> dict[str, Any]:
 
 def validate(obj: Any) -> None:
     """Check `obj` against the schema; the first problem (in document order) raises `InputError`."""
+    _check_format(obj)
+    error = schemas.first_error(schemas.validator("mvrank", "scene.schema.json"), obj, root="scene")
+    if error is not None:
+        raise InputError(*error)
+
+
+def _check_format(obj: Any) -> None:
+    """A JSON object whose ``format`` is this one (checked first, so that other formats get a short message)."""
     if not isinstance(obj, dict):
         raise InputError("scene", f"expected a JSON object, got {schemas.json_type(obj)}")
     if "format" not in obj:
         raise InputError("format", f'missing; expected "{FORMAT}"')
     if obj["format"] != FORMAT:
         raise InputError("format", f'expected "{FORMAT}", got {schemas.show(obj["format"])}')
-    error = schemas.first_error(schemas.validator("mvrank", "scene.schema.json"), obj, root="scene")
-    if error is not None:
-        raise InputError(*error)
 
 
 # --- from checked JSON to a Scene ---------------------------------------------------------------------
@@ -185,23 +208,29 @@ class _Reader:
     def __init__(self, inexact: bool) -> None:
         self.inexact = inexact
 
-    def number(self, value: Any, path: str) -> Scalar:
-        try:
-            q = parse_number(value)
-        except NumberError as exc:
-            raise InputError(path, str(exc)) from None
+    def _value(self, value: Any) -> Scalar:
+        """One number; raises `NumberError` or `OverflowError` (`number` words them with the field path)."""
+        q = parse_number(value)
         if isinstance(q, Inexact):
             return q.value
         if self.inexact:  # one float makes the whole scene inexact: compute in float64
-            try:
-                return to_float(q)
-            except OverflowError:
-                raise InputError(path, "beyond the float64 range, and this scene holds floats, so it is computed "
-                                       "in float64; write every number exactly") from None
+            return to_float(q)
         return q
 
+    def number(self, value: Any, path: str) -> Scalar:
+        try:
+            return self._value(value)
+        except NumberError as exc:
+            raise InputError(path, str(exc)) from None
+        except OverflowError:
+            raise InputError(path, "beyond the float64 range, and this scene holds floats, so it is computed "
+                                   "in float64; write every number exactly") from None
+
     def vector(self, values: Sequence[Any], path: str, nonzero: str | None = None) -> Vector:
-        v = [self.number(x, f"{path}[{i}]") for i, x in enumerate(values)]
+        try:
+            v = list(map(self._value, values))
+        except (NumberError, OverflowError):  # read again with the field paths, to name the first bad entry
+            v = [self.number(x, f"{path}[{i}]") for i, x in enumerate(values)]
         if nonzero and all(c == 0 for c in v):
             raise InputError(path, f"zero vector: {nonzero}")
         return v
@@ -227,12 +256,16 @@ def _camera(reader: _Reader, cam: dict[str, Any], path: str) -> Camera:
 
 
 def _has_float(value: Any) -> bool:
-    if isinstance(value, float):
-        return True
-    if isinstance(value, list):
-        return any(_has_float(v) for v in value)
-    if isinstance(value, dict):
-        return any(_has_float(v) for v in value.values())
+    """Whether a JSON float occurs anywhere in `value` (iterative: a scene holds a few hundred values)."""
+    stack = [value]
+    while stack:
+        v = stack.pop()
+        if isinstance(v, float):
+            return True
+        if isinstance(v, list):
+            stack.extend(v)
+        elif isinstance(v, dict):
+            stack.extend(v.values())
     return False
 
 
@@ -241,9 +274,36 @@ def _homogeneous(X: Vector) -> Vector:
 
 
 def build_scene(obj: Any) -> Scene:
-    """Validate `obj` (parsed JSON) and build the `Scene`; raises `InputError` on the first problem."""
+    """Validate `obj` (any Python object) against the schema with jsonschema and build the `Scene`.
+
+    Raises `InputError` on the first problem. This is the reference path; files and JSON text take
+    `parse_scene`, which gives the same scene or the same error, faster.
+    """
     validate(obj)
-    reader = _Reader(inexact=_has_float([obj.get(k) for k in ("cameras", "views", "plane", "ground_truth")]))
+    return _build(obj, any_float=True)
+
+
+def parse_scene(text: bytes | str, field: str = "file") -> Scene:
+    """The `Scene` of JSON text: a file's bytes, or (`field` = ``"line"``) one line of a JSON Lines file.
+
+    The compiled schema (`schemas.known_valid`) says yes to a valid document in microseconds; anything it does
+    not accept goes through `validate`, so every error is worded exactly as by `build_scene`.
+    """
+    obj, any_float = _parse(text, field)
+    _check_format(obj)
+    if not schemas.known_valid("mvrank", "scene.schema.json", obj):
+        validate(obj)
+    return _build(obj, any_float)
+
+
+def _build(obj: dict[str, Any], any_float: bool = True) -> Scene:
+    """The `Scene` of a document the schema accepts (the checks beyond the schema raise `InputError`).
+
+    The scene is inexact when a JSON float occurs among its numbers; `any_float` False (the text holds no float
+    literal at all) spares the search.
+    """
+    inexact = any_float and _has_float([obj.get(k) for k in ("cameras", "views", "plane", "ground_truth")])
+    reader = _Reader(inexact=inexact)
     m = len(obj["cameras"])
     if len(obj["views"]) != m:
         raise InputError("views", f"{len(obj['views'])} views but {m} cameras; give one view per camera")
@@ -334,8 +394,9 @@ def _feature(views: list[dict[str, dict[str, Vector]]], ref: str, view: int, pat
 
 
 def load_scene(path: str | Path) -> Scene:
-    """Read, validate and build a scene file."""
-    return build_scene(read_json(path))
+    """Read, validate and build a scene file (`parse_scene` of its bytes)."""
+    return parse_scene(read_bytes(path))
 
 
-__all__ = ["FORMAT", "Scene", "build_scene", "load_scene", "read_json", "schema", "validate"]
+__all__ = ["FORMAT", "Scene", "build_scene", "load_scene", "parse_json_text", "parse_scene", "read_bytes", "read_json",
+           "schema", "validate"]

@@ -5,6 +5,13 @@ wheel), checks the schema itself once and caches the validator. `first_error(val
 first error jsonschema reports, rendered by `schema_error`: the path of the bad field
 (``cameras[2].R[1][0]``; `root` for the document itself) and a short message quoting the user's value.
 
+`known_valid(package, name, obj)` is the fast yes: the same schema compiled by jsonschema-rs (about a
+hundred times faster than jsonschema on a scene file). It only says yes or "not known valid"; every message
+still comes from jsonschema (`first_error`), so a document it refuses is worded exactly as before. It is meant
+for documents parsed from JSON text (jsonschema-rs takes a Python tuple for an array, jsonschema does not);
+`tests/test_loader.py` checks that the two agree on thousands of valid and broken scene files. jsonschema
+itself is imported only when a message has to be worded.
+
 A schema may carry ``"x-expected": "<what belongs here>"``: any error of that (sub)schema other than a
 missing or unknown field is then written ``expected <what belongs here>, got <value>``. A reader that
 refuses a JSON token (NaN, a float that overflows, ...) can leave a `Rejected` in its place: no schema
@@ -17,12 +24,13 @@ from __future__ import annotations
 import functools
 import json
 from importlib import resources
-from typing import Any
-
-import jsonschema
+from typing import TYPE_CHECKING, Any
 
 from mvrank.errors import field_path
 from mvrank.numbers import describe
+
+if TYPE_CHECKING:
+    import jsonschema
 
 
 class Rejected:
@@ -45,10 +53,33 @@ def load_schema(package: str, name: str) -> dict[str, Any]:
 def validator(package: str, name: str) -> jsonschema.protocols.Validator:
     """A validator for the schema `name` of `package`, of the draft its ``$schema`` names; the schema is
     checked against its metaschema (`SchemaError` if it is not valid) once, then the validator is cached."""
+    import jsonschema
+
     schema = load_schema(package, name)
     cls = jsonschema.validators.validator_for(schema)
     cls.check_schema(schema)
     return cls(schema)
+
+
+@functools.cache
+def fast_validator(package: str, name: str) -> Any:
+    """The schema `name` of `package` compiled by jsonschema-rs (cached): a fast yes/no, no messages."""
+    import jsonschema_rs
+
+    return jsonschema_rs.validator_for(load_schema(package, name))
+
+
+def known_valid(package: str, name: str, obj: Any) -> bool:
+    """True when `obj` (parsed from JSON text) is valid against the schema, decided by jsonschema-rs.
+
+    False means only "not known valid": `first_error` words the problem, or finds none (then the object is
+    valid after all: for instance a `Rejected` token, which jsonschema-rs cannot take, under a field that
+    accepts anything). Never True for an object jsonschema would refuse (`tests/test_loader.py`).
+    """
+    try:
+        return bool(fast_validator(package, name).is_valid(obj))
+    except (ValueError, TypeError, OverflowError):  # a Rejected token, a non-string key, ...: not for the fast path
+        return False
 
 
 def json_type(value: Any) -> str:
@@ -121,4 +152,5 @@ def first_error(validator: jsonschema.protocols.Validator, obj: Any, root: str =
     return None if error is None else schema_error(error, root)
 
 
-__all__ = ["Rejected", "first_error", "json_type", "load_schema", "schema_error", "show", "validator"]
+__all__ = ["Rejected", "fast_validator", "first_error", "json_type", "known_valid", "load_schema", "schema_error",
+           "show", "validator"]

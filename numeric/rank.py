@@ -11,16 +11,17 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import flint
-import mpmath
-import numpy as np
-import sympy
 
 from mvrank.linalg import Matrix
-from mvrank.numeric.floatrank import GAMMA, MARGIN, UNIT, float_decision, float_singular_values, matrix_scale
-from mvrank.numeric.highprec import hp_rank, to_fmpq
+
+if TYPE_CHECKING:
+    import numpy as np
+
+# numpy, mpmath and sympy are imported inside the functions that use them: the exact path (python-flint only)
+# is what `mvrank check` runs on exact scenes, and its start-up should not pay for the others.
 
 
 def _g(x: Any) -> float:
@@ -68,11 +69,15 @@ def exact_evidence(M: Matrix) -> RankEvidence:
 
 def sympy_rank(M: Matrix) -> int:
     """Exact rank with sympy (entries converted to sympy numbers)."""
+    import sympy
+
     return sympy.Matrix(M).rank() if M else 0
 
 
 def hp_evidence(M: Matrix, dps: int = 50) -> RankEvidence:
     """Certified rank of exact data at `dps` digits (arb balls), or undecided with the certified range."""
+    from mvrank.numeric.highprec import hp_rank
+
     h = hp_rank(M, dps)
     extra: dict[str, Any] = {"certified": h.certified, "certified_range": [h.certified_lower, h.certified_upper],
                              "singular_value_radii": [_g(s.rad()) for s in h.singular_values]}
@@ -85,6 +90,8 @@ def hp_evidence(M: Matrix, dps: int = 50) -> RankEvidence:
 
 def _tolerance(sigmas: list, unit: float, scale: float, scale_kind: str, method: str, precision: str
                ) -> RankEvidence:
+    from mvrank.numeric.floatrank import GAMMA, MARGIN, float_decision
+
     delta = GAMMA * unit * scale
     rank = float_decision(sigmas, delta)
     return RankEvidence(rank, method, False, precision, [float(s) for s in sigmas], delta, MARGIN * delta,
@@ -93,6 +100,8 @@ def _tolerance(sigmas: list, unit: float, scale: float, scale_kind: str, method:
 
 def float_evidence(M: Matrix | np.ndarray, scale: float | None = None) -> RankEvidence:
     """float64 singular values and the tolerance model; `scale` from `floatrank.data_scale` when known."""
+    from mvrank.numeric.floatrank import UNIT, float_singular_values, matrix_scale
+
     sigmas = list(float_singular_values(M))
     kind = "the scene's data" if scale is not None else "‖M‖_F·√(rows·cols) (inputs unknown)"
     return _tolerance(sigmas, UNIT, scale if scale is not None else matrix_scale(M), kind, "numpy.linalg.svd",
@@ -101,6 +110,10 @@ def float_evidence(M: Matrix | np.ndarray, scale: float | None = None) -> RankEv
 
 def mpmath_singular_values(M: Matrix, dps: int) -> list:
     """Reference singular values by `mpmath.svd_r` at `dps` digits (largest first)."""
+    import mpmath
+
+    from mvrank.numeric.highprec import to_fmpq
+
     with mpmath.workdps(dps):
         A = mpmath.matrix([[e if isinstance(e, mpmath.mpf) else mpmath.mpf(int(to_fmpq(e).p)) / int(to_fmpq(e).q)
                             for e in row] for row in M])
@@ -109,6 +122,8 @@ def mpmath_singular_values(M: Matrix, dps: int) -> list:
 
 def mpmath_evidence(M: Matrix, dps: int, scale: float | None = None) -> RankEvidence:
     """Rank of inexact numbers that carry `dps` digits (e.g. mpmath data): svd_r and the tolerance model."""
+    import mpmath
+
     sigmas = mpmath_singular_values(M, dps)
     if scale is None:
         scale_kind = "‖M‖_F·√(rows·cols) (inputs unknown)"

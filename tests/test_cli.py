@@ -41,7 +41,8 @@ def test_json_is_identical_on_every_run():
     runs = [subprocess.run([sys.executable, "-m", "mvrank.cli", "check", "--json", *files],
                            capture_output=True, text=True, check=True).stdout for _ in range(2)]
     assert runs[0] == runs[1]
-    assert len(json.loads(runs[0])) == len(list(EX.glob("*.json")))
+    reports = [json.loads(line) for line in runs[0].splitlines()]  # several files: JSON Lines, in input order
+    assert [r["file"] for r in reports] == files
 
 
 def test_degenerate_reading_names_the_corollary(capsys):
@@ -94,3 +95,37 @@ def test_usage_errors_exit_2(capsys):
     assert exc.value.code == 2
     with pytest.raises(SystemExit):
         main([])
+
+
+def test_check_without_a_scene_gives_one_line_and_status_2(capsys):
+    code, out, err = _check(capsys)
+    assert code == 2 and out == ""
+    assert err == ("mvrank check: no scene given; name scene files (.json), JSON Lines files (.jsonl) or "
+                   "directories\n")
+    code, out, err = _check(capsys, "--workers", "0", EX / "points-4view.json")
+    assert code == 2 and out == "" and err == "mvrank check: --workers must be at least 1\n"
+
+
+def test_version_and_python_dash_m_mvrank():
+    import mvrank
+
+    meta = (ROOT / "pyproject.toml").read_text()
+    assert f'version = "{mvrank.__version__}"' in meta
+    run = subprocess.run([sys.executable, "-m", "mvrank", "--version"], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0 and run.stdout == f"mvrank {mvrank.__version__}\n"
+    run = subprocess.run([sys.executable, "-m", "mvrank", "check", "--json", str(EX / "points-4view.json")],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0 and json.loads(run.stdout)["verdict"] == "holds"
+    run = subprocess.run([sys.executable, "-m", "mvrank", "check", str(ROOT / "no-such-scene.json")],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 2 and run.stdout == ""
+    assert run.stderr == (f"{ROOT / 'no-such-scene.json'}: file: cannot read '{ROOT / 'no-such-scene.json'}': "
+                          "No such file or directory\n")
+
+
+def test_help_texts_name_the_engines(capsys):
+    with pytest.raises(SystemExit):
+        main(["check", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "certified ball arithmetic" in text and "arb)" in text and "mpmath" not in text
+    assert "JSON Lines" in text and "--workers" in text and "atomically" in text

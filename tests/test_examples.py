@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from mvrank.cli import check_scene
+from mvrank.checking import check_scene
 from mvrank.scene import load_scene
 
 EX = Path(__file__).resolve().parents[1] / "examples"

@@ -361,12 +361,12 @@ def test_accepted_scene_does_not_crash(make: Callable[[dict[str, Any]], Made], s
         assert "M_p" in out
 
 
-# --- several files: nothing half-written ---------------------------------------------------------------
+# --- several files: the good ones are reported, each bad one has its line, the status is 2 ----------------
 
 
 @pytest.mark.parametrize("bad_at", [0, 1, 2])
-def test_one_bad_file_among_several_prints_no_report(bad_at: int, tmp_path: Path,
-                                                     capsys: pytest.CaptureFixture[str]):
+def test_one_bad_file_among_several_still_reports_the_good_ones(bad_at: int, tmp_path: Path,
+                                                                capsys: pytest.CaptureFixture[str]):
     bad = _BY_ID["division-by-zero"]
     paths = []
     for i in range(3):
@@ -376,10 +376,12 @@ def test_one_bad_file_among_several_prints_no_report(bad_at: int, tmp_path: Path
             path = tmp_path / f"good-{i}.json"
             path.write_text(json.dumps(example("points-4view" if i % 2 else "line-4view")), "utf-8")
             paths.append(path)
-    status = cli.main(["check", *map(str, paths)])
+    status = cli.main(["check", "--json", *map(str, paths)])
     out, err = capsys.readouterr()
     assert status == 2
-    assert out == "", "a report was printed although one scene was bad"
+    reports = [json.loads(line) for line in out.splitlines()]
+    assert [r["file"] for r in reports] == [str(p) for i, p in enumerate(paths) if i != bad_at]
+    assert all(r["verdict"] == "holds" for r in reports)
     _assert_one_line(err, paths[bad_at], bad)
 
 
@@ -390,7 +392,9 @@ def test_two_bad_files_give_one_line_each(tmp_path: Path, capsys: pytest.Capture
     p1, p2 = _write(tmp_path, first), _write(tmp_path, second)
     status = cli.main(["check", str(p1), str(good), str(p2)])
     out, err = capsys.readouterr()
-    assert status == 2 and out == "" and "Traceback" not in err
+    assert status == 2 and "Traceback" not in err
+    table = out.splitlines()
+    assert len(table) == 3 and table[2].startswith(str(good)) and "holds" in table[2]
     lines = err.splitlines()
     assert len(lines) == 2
     assert lines[0].startswith(f"{p1}: {first.field}: ") and lines[1].startswith(f"{p2}: {second.field}: ")
