@@ -21,15 +21,16 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
-
-import sympy
+from typing import TYPE_CHECKING, Any
 
 from mvrank.geometry import hat
 from mvrank.linalg import cross, dot, matmul, matvec, transpose
 from mvrank.symbolic.families import derive
 from mvrank.symbolic.minors import ConstraintSet, Minor, to_sympy_poly
 from mvrank.symbolic.symbols import feature_name, polynomial_ring
+
+if TYPE_CHECKING:
+    import sympy  # imported where sympy objects are made: the rest runs on python-flint alone
 
 
 @dataclass(frozen=True)

@@ -27,15 +27,17 @@ import re
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import flint
-import sympy
 
 from mvrank import schemas
 from mvrank.matrix import Pattern
 from mvrank.numbers import NumberError, parse_number
 from mvrank.symbolic.minors import ConstraintSet
+
+if TYPE_CHECKING:
+    import sympy  # imported where sympy objects are made: the rest runs on python-flint alone
 
 FORMAT = "mvrank-polynomials/1"
 
@@ -194,6 +196,8 @@ _LATEX_RULES: list[tuple[re.Pattern[str], Callable[[re.Match[str]], str]]] = [
 def latex_symbol(name: str) -> str:
     """LaTeX for one symbol: ``x1_1`` → ``x_{1,1}``, ``l3k2_1`` → ``l^{(2)}_{3,1}`` (the 2nd line of view 3),
     ``R2_11`` → ``R_{2,11}``, ``pi1_1`` → ``\\pi^{1}_{1}``, ``pi2`` → ``\\pi^{2}``; other names as sympy writes them."""
+    import sympy
+
     for pattern, render in _LATEX_RULES:
         m = pattern.fullmatch(name)
         if m:
@@ -202,6 +206,8 @@ def latex_symbol(name: str) -> str:
 
 
 def _sympy_exprs(data: PolynomialData) -> tuple[list[sympy.Symbol], list[sympy.Expr]]:
+    import sympy
+
     gens = [sympy.Symbol(n) for n in data.symbols]
     exprs = []
     for p in data.polynomials:
@@ -212,6 +218,8 @@ def _sympy_exprs(data: PolynomialData) -> tuple[list[sympy.Symbol], list[sympy.E
 
 def to_latex(cs: Source) -> str:
     """An ``align*`` environment, one ``… &= 0`` line per polynomial; ``%`` comments name the set."""
+    import sympy
+
     data = polynomial_data(cs)
     gens, exprs = _sympy_exprs(data)
     names = {g: latex_symbol(g.name) for g in gens}
@@ -225,6 +233,8 @@ def to_latex(cs: Source) -> str:
 
 def to_srepr(cs: Source) -> str:
     """``sympy.srepr`` of the list of polynomials as sympy expressions (no comments: it must read back)."""
+    import sympy
+
     return sympy.srepr(_sympy_exprs(polynomial_data(cs))[1]) + "\n"
 
 

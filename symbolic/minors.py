@@ -12,12 +12,14 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from itertools import combinations
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import flint
-import sympy
 
 from mvrank.matrix import Pattern, RowLabel
+
+if TYPE_CHECKING:
+    import sympy  # imported where sympy objects are made: the rest runs on python-flint alone
 
 
 @dataclass(frozen=True)
@@ -59,6 +61,8 @@ class ConstraintSet:
         return tuple(self.ctx.names())
 
     def symbols(self) -> list[sympy.Symbol]:
+        import sympy
+
         return [sympy.Symbol(n) for n in self.names]
 
     def to_sympy(self) -> list[sympy.Poly]:
@@ -69,6 +73,8 @@ class ConstraintSet:
 
 def to_sympy_poly(p: Any, gens: Sequence[sympy.Symbol]) -> sympy.Poly:
     """A python-flint polynomial as a `sympy.Poly` over ZZ or QQ in `gens`."""
+    import sympy
+
     terms = {monom: sympy.Rational(int(flint.fmpq(c).p), int(flint.fmpq(c).q)) for monom, c in p.to_dict().items()}
     domain = "ZZ" if all(c.q == 1 for c in terms.values()) else "QQ"
     return sympy.Poly.from_dict(terms, *gens, domain=domain) if terms else sympy.Poly(0, *gens, domain=domain)

@@ -13,14 +13,16 @@ of M — builds the matrix.
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import flint
-import sympy
 
 from mvrank.geometry import Camera
 from mvrank.linalg import Matrix
 from mvrank.matrix import Feature, Pattern, multiple_view_matrix
+
+if TYPE_CHECKING:
+    import sympy  # imported where sympy objects are made: the rest runs on python-flint alone
 
 
 def feature_name(kind: str, view: int, k: int = 1) -> str:
@@ -85,6 +87,8 @@ def symbolic_inputs(pattern: Pattern, make: Callable[[str], Any]):
 
 def sympy_matrix(pattern: Pattern) -> sympy.Matrix:
     """M (eq. 50) of `pattern` with every entry of images, cameras and plane a sympy symbol."""
+    import sympy
+
     return sympy.Matrix(multiple_view_matrix(*symbolic_inputs(pattern, sympy.Symbol)))
 
 
