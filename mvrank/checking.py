@@ -129,15 +129,16 @@ def _lines(path: str) -> Iterator[Source]:
             if not text:
                 break
             number += 1
-            if len(text.rstrip(b"\r\n")) > MAX_FILE_BYTES:
+            body = text.removesuffix(b"\n").removesuffix(b"\r")  # columns in messages count within the line
+            if len(body) > MAX_FILE_BYTES:
                 while text and not text.endswith(b"\n"):  # skip the rest of the overlong line
                     text = fh.readline(1 << 20)
                 yield Source(path, number, error=f"line: more than {MAX_FILE_BYTES} bytes, the limit for one scene")
                 scenes += 1
                 continue
-            if text.strip():
+            if body.strip():
                 scenes += 1
-                yield Source(path, number, text=text)
+                yield Source(path, number, text=body)
     if scenes == 0:
         yield Source(path, error="file: no scenes; a JSON Lines file holds one scene (a JSON object) per line")
 
@@ -250,13 +251,13 @@ def run(todo: Iterable[Source], opts: Options, workers: int = 1) -> Iterator[Out
 
 
 def _context() -> Any:
-    """Fork where it is safe (POSIX, this process has one thread): the workers start with the modules already
-    imported. Otherwise the platform's default start method (spawn or forkserver): slower to start, same output."""
+    """Fork where it is safe (Linux, and this process runs one thread): the workers start at once, with the
+    modules already imported. Otherwise spawn: slower to start, the same output."""
     import multiprocessing
 
-    if "fork" in multiprocessing.get_all_start_methods() and threading.active_count() == 1 and sys.platform != "darwin":
+    if sys.platform.startswith("linux") and threading.active_count() == 1:
         return multiprocessing.get_context("fork")
-    return multiprocessing.get_context()
+    return multiprocessing.get_context("spawn")
 
 
 __all__ = ["Options", "Outcome", "Source", "check_scene", "check_source", "label_width", "render", "run",

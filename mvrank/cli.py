@@ -11,12 +11,15 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import os
 import sys
 from collections.abc import Iterable, Iterator, Sequence
 from typing import Any, TextIO
 
 from mvrank import __version__, checking
 from mvrank.output import atomic_writer, write_atomically
+
+PROGRESS_DELAY = 1.0  # seconds before `mvrank check` draws its progress bar: short runs show none
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
@@ -62,8 +65,8 @@ def _report(path: str | None) -> Iterator[TextIO]:
 
 @contextlib.contextmanager
 def _progress(items: Iterable[Any], total: int | None) -> Iterator[tuple[Iterable[Any], Any]]:
-    """`items` with a progress bar on a terminal (drawn after a second, so short runs show none), and the
-    function that prints a line without breaking the bar."""
+    """`items` with a progress bar on standard error when it is a terminal (drawn after `PROGRESS_DELAY`), and
+    the function that prints a line without breaking the bar."""
 
     def plain(text: str, file: TextIO) -> None:
         print(text, file=file)
@@ -73,7 +76,8 @@ def _progress(items: Iterable[Any], total: int | None) -> Iterator[tuple[Iterabl
         return
     from tqdm import tqdm
 
-    with tqdm(items, total=total, desc="check", unit="scene", delay=1.0, leave=False, file=sys.stderr) as bar:
+    with tqdm(items, total=total, desc="check", unit="scene", delay=PROGRESS_DELAY, leave=False,
+              file=sys.stderr) as bar:
         def emit(text: str, file: TextIO) -> None:
             if file.isatty() or file is sys.stderr:
                 bar.write(text, file=file)
@@ -220,7 +224,12 @@ def parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
-    return args.run(args)
+    try:
+        return args.run(args)
+    except BrokenPipeError:  # `mvrank check DIR | head`: the reader has gone; stop quietly, as other tools do
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())  # so that the interpreter's final flush does not complain again
+        return 141  # 128 + SIGPIPE, the status a shell reports for a pipe writer that was cut off
 
 
 if __name__ == "__main__":  # pragma: no cover
