@@ -34,13 +34,36 @@ class InexactOverflow(MvrankError):
     """Float64 cannot hold the entries of M."""
 
 
-def _norm(v: Sequence[Any]) -> float:
-    return math.sqrt(sum(to_float(c) ** 2 for c in v))
+def _square(c: Any) -> Any:
+    """c² as float64. Arrays (one value per track, `mvrank.numeric.batch`) use `np.float_power`, which calls the
+    C library's ``pow`` as Python's ``float ** 2`` does, so the two paths agree bitwise (``x * x`` differs from
+    ``pow(x, 2)`` in the last bit for about one input in a thousand); numbers go through `to_float` and raise
+    `OverflowError` when the square leaves the float64 range, arrays give inf there (the caller checks)."""
+    if isinstance(c, np.ndarray):
+        return np.float_power(c, 2)
+    return to_float(c) ** 2
+
+
+def _sqrt(x: Any) -> Any:
+    return np.sqrt(x) if isinstance(x, np.ndarray) else math.sqrt(x)
+
+
+def _abs(c: Any) -> Any:
+    return np.abs(c) if isinstance(c, np.ndarray) else abs(to_float(c))
+
+
+def _norm(v: Sequence[Any]) -> Any:
+    return _sqrt(sum(_square(c) for c in v))
 
 
 def data_scale(d1: Feature, rows: Sequence[Sequence[Feature]], motions: Sequence[Camera],
-               plane: Sequence[Any] | None = None) -> float:
-    """√(Σ_rows s_row²) of the tolerance model (see the module docstring)."""
+               plane: Sequence[Any] | None = None) -> Any:
+    """√(Σ_rows s_row²) of the tolerance model (see the module docstring).
+
+    Generic over the scalars of the features and plane: Python numbers give a float; float64 arrays (one value
+    per track, as `mvrank.numeric.batch` passes them; the cameras stay numbers) give the array of every track's
+    scale, bitwise equal to the float computed one track at a time (same operations in the same order).
+    """
     try:
         return _data_scale(d1, rows, motions, plane)
     except OverflowError:
@@ -49,19 +72,19 @@ def data_scale(d1: Feature, rows: Sequence[Sequence[Feature]], motions: Sequence
 
 
 def _data_scale(d1: Feature, rows: Sequence[Sequence[Feature]], motions: Sequence[Camera],
-                plane: Sequence[Any] | None) -> float:
+                plane: Sequence[Any] | None) -> Any:
     d1_norm = _norm(d1.vector) * (1.0 if d1.kind == "point" else math.sqrt(2.0))  # ‖l̂‖_F = √2 ‖l‖
     total = 0.0
     for features, cam in zip(rows, motions, strict=True):
-        r_norm = math.sqrt(sum(to_float(e) ** 2 for row in cam.R for e in row))
+        r_norm = _sqrt(sum(_square(e) for row in cam.R for e in row))
         t_norm = _norm(cam.T)
         for f in features:
             s = _norm(f.vector) * (r_norm * d1_norm + t_norm)
             total += (3 if f.kind == "point" else 1) * s * s
     if plane is not None:
-        s = _norm(plane[:3]) * d1_norm + abs(to_float(plane[3]))
+        s = _norm(plane[:3]) * d1_norm + _abs(plane[3])
         total += s * s
-    return math.sqrt(total)
+    return _sqrt(total)
 
 
 def float_inputs(d1: Feature, rows: Sequence[Sequence[Feature]], motions: Sequence[Camera],
