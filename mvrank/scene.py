@@ -8,7 +8,10 @@ view 1; ``rows[k]`` lists the features of view k+2 stacked into D_{k+2}^⊥; ``[
 an occlusion, Remark 2), an optional plane π (eq. 53), optional ground truth by feature name and an
 optional expected result. Cameras are brought to the frame Π₁ = [I, 0] (eq. 15); the plane and the
 ground truth are carried into that frame with them. Numbers are read by `mvrank.numbers` — nothing
-is ever evaluated. Every problem raises `InputError` naming the field path.
+is ever evaluated. Every problem raises `InputError` naming the field path. Files and JSON text
+(`load_scene`, `parse_scene`) are checked by the schema compiled with jsonschema-rs and, only when it
+does not accept them, by jsonschema, which words the error; `build_scene` (any Python object) always
+uses jsonschema.
 """
 
 from __future__ import annotations
@@ -143,7 +146,7 @@ def _parse(raw: bytes | str, field: str) -> tuple[Any, bool]:
     depth = _nesting_depth(raw)
     if depth > MAX_DEPTH:
         raise InputError(field, f"JSON nested {depth} levels deep, more than the limit of {MAX_DEPTH}")
-    floats: list[str] = []
+    floats: list[str] = []  # the float literals met (only whether there are any matters)
 
     def parse_float(text: str) -> float | Rejected:
         floats.append(text)
@@ -157,7 +160,7 @@ def _parse(raw: bytes | str, field: str) -> tuple[Any, bool]:
         raise InputError(field, f"invalid JSON at {where}: {exc.msg}") from None
 
 
-# A JSON string (an unterminated one runs to the end of the text), or one bracket outside strings.
+# _STRING: one JSON string (an unterminated one runs to the end of the text); _BRACKET: one bracket.
 _STRING = re.compile(r'"[^"\\]*(?:\\[\s\S][^"\\]*)*(?:"|\\?\Z)')
 _BRACKET = re.compile(r"[\[\]{}]")
 _STEP = {"[": 1, "{": 1, "]": -1, "}": -1}
@@ -296,7 +299,7 @@ def parse_scene(text: bytes | str, field: str = "file") -> Scene:
     return _build(obj, any_float)
 
 
-def _build(obj: dict[str, Any], any_float: bool = True) -> Scene:
+def _build(obj: dict[str, Any], any_float: bool) -> Scene:
     """The `Scene` of a document the schema accepts (the checks beyond the schema raise `InputError`).
 
     The scene is inexact when a JSON float occurs among its numbers; `any_float` False (the text holds no float
