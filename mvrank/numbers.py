@@ -55,7 +55,7 @@ def describe(value: object) -> str:
 
 def parse_number(value: object) -> flint.fmpq | Inexact:
     """Read one scene number exactly. Raises `NumberError` with a message fit for a field path."""
-    if type(value) is str:  # the common case first: exact number strings
+    if isinstance(value, str):  # the common case first: exact number strings
         return _parse_short(value) if len(value) <= _CACHED_LENGTH else _parse_string(value)
     if isinstance(value, bool):
         raise NumberError(f"expected a number, got {describe(value)}")
@@ -67,8 +67,6 @@ def parse_number(value: object) -> flint.fmpq | Inexact:
         if not math.isfinite(value):
             raise NumberError(f"expected a finite number, got {value!r}")
         return Inexact(value)
-    if isinstance(value, str):
-        return _parse_string(value)
     raise NumberError(f"expected a number, got {describe(value)}")
 
 

@@ -114,11 +114,15 @@ def _exact(e: Any, where: str) -> flint.fmpq:
     return flint.fmpq(e)
 
 
-def _integer_vector(v: Sequence[Any], where: str) -> list[int]:
-    """d·v as Python integers, d > 0 the lcm of the denominators."""
-    q = [_exact(e, f"{where}[{i}]") for i, e in enumerate(v)]
+def _scaled(q: Sequence[flint.fmpq]) -> list[int]:
+    """d·q as Python integers, d > 0 the lcm of the denominators."""
     d = lcm(*(int(e.q) for e in q))
     return [int(e.p) * (d // int(e.q)) for e in q]
+
+
+def _integer_vector(v: Sequence[Any], where: str) -> list[int]:
+    """d·v as Python integers (`_scaled`), each entry checked to be an exact rational."""
+    return _scaled([_exact(e, f"{where}[{i}]") for i, e in enumerate(v)])
 
 
 def integer_camera(cam: Camera, where: str = "camera") -> tuple[list[list[int]], list[int]]:
@@ -128,8 +132,7 @@ def integer_camera(cam: Camera, where: str = "camera") -> tuple[list[list[int]],
     """
     entries = [_exact(e, f"{where}.R[{i}][{j}]") for i, row in enumerate(cam.R) for j, e in enumerate(row)]
     entries += [_exact(t, f"{where}.T[{i}]") for i, t in enumerate(cam.T)]
-    d = lcm(*(int(e.q) for e in entries))
-    ints = [int(e.p) * (d // int(e.q)) for e in entries]
+    ints = _scaled(entries)
     return [ints[0:3], ints[3:6], ints[6:9]], ints[9:12]
 
 
