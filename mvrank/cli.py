@@ -1,5 +1,8 @@
 """The ``mvrank`` command: one subcommand per job, each a thin call into a room.
 
+``mvrank verify [--quick] [--only ID ...] [--json] [--report FILE.md] [--export-certificates DIR]`` is the main
+job: every claim of the paper with its status and evidence (`mvrank.proofs.verify`).
+
 ``mvrank check SCENE|DIR|FILE.jsonl... [--json] [--dps N | --float] [--workers W] [--out FILE]`` builds M
 (eq. 50) for each scene's pattern and streams its instance, Theorem 1's case, shape, rank, bounds and verdict with
 the evidence (`mvrank.checking`). Bad input prints one line ``FILE: FIELD: what was wrong`` (``FILE:LINE: …``
@@ -85,6 +88,54 @@ def _progress(items: Iterable[Any], total: int | None) -> Iterator[tuple[Iterabl
                 print(text, file=file)
 
         yield bar, emit
+
+
+def _cmd_verify(args: argparse.Namespace) -> int:
+    from mvrank.proofs import certificates, registry, verify
+
+    if args.workers < 1:
+        print("mvrank verify: --workers must be at least 1", file=sys.stderr)
+        return 2
+    only = args.only or None
+    try:
+        registry.select(only)
+    except KeyError as exc:
+        known = ", ".join(registry.IDS)
+        print(f"mvrank verify: --only: unknown statement or claim id {exc.args[0]!r} (statements: {known}; claim ids "
+              "extend them, e.g. lemma-1/rank-identity)", file=sys.stderr)
+        return 2
+    print(f"mvrank verify: {'quick' if args.quick else 'full'} run, seed {args.seed}, {args.workers} worker(s)",
+          file=sys.stderr)
+
+    def progress(items, total):
+        if not sys.stderr.isatty():
+            return items
+        from tqdm import tqdm
+
+        return tqdm(items, total=total, desc="verify", unit="claim", leave=False, file=sys.stderr)
+
+    results = verify.run(only, args.quick, args.seed, args.workers, progress)
+    obj = verify.to_json(results, args.quick, args.seed, only)
+    if args.json:
+        sys.stdout.write(verify.render_json(obj))
+    else:
+        print(verify.table(results))
+    if args.report:
+        write_atomically(args.report, verify.report(results, args.quick, args.seed))
+        print(f"wrote {args.report}", file=sys.stderr)
+    if args.export_certificates:
+        from mvrank.proofs.claims import Size
+
+        size = Size(args.quick, args.seed)
+        paths = certificates.export(args.export_certificates,
+                                    [(r.claim.id, verify.build_steps(r.claim, size)) for r in results])
+        scripts = sum(p.endswith((".m2", ".sing")) for p in paths)
+        print(f"wrote {args.export_certificates}: {scripts} certificate scripts (Macaulay2 and Singular)",
+              file=sys.stderr)
+    errors = [r for r in results if r.status == "error"]
+    for r in errors:
+        print(f"mvrank verify: {r.claim.id}: a check failed to run: {r.reason}", file=sys.stderr)
+    return 1 if errors else 0
 
 
 def _cmd_derive(args: argparse.Namespace) -> int:
@@ -180,6 +231,24 @@ def parser() -> argparse.ArgumentParser:
                    help="check in W processes (default 1); the output is the same for every W")
     c.add_argument("--out", metavar="FILE", help="write the report to FILE (atomically) instead of standard output")
     c.set_defaults(run=_cmd_check)
+
+    v = sub.add_parser(
+        "verify", help="the main job: every claim of the paper, its status and evidence",
+        description="Run the checks of every claim of the paper's numbered statements (lemma-1 … section-5.2; see "
+                    "mvrank.proofs.registry) and print a table: claim, status (proved, verified, holds-generically, "
+                    "holds-set-theoretically, holds-after-saturation, false-as-stated, open), evidence, seconds. "
+                    "Exit status 0 when every check ran, whatever the statuses; 1 when a check failed to run; 2 on bad "
+                    "usage.")
+    v.add_argument("--quick", action="store_true", help="every claim at reduced sizes (symbolic m ≤ 3, small sweeps)")
+    v.add_argument("--only", nargs="+", action="extend", metavar="ID",
+                   help="statement ids (lemma-1) or claim ids (lemma-1/rank-identity); their dependencies run too")
+    v.add_argument("--json", action="store_true", help="print the mvrank-verify/1 JSON object instead of the table")
+    v.add_argument("--report", metavar="FILE.md", help="also write a Markdown report (claim, quote, status, evidence)")
+    v.add_argument("--seed", type=int, default=0, metavar="S", help="seed of every witness, search and sweep")
+    v.add_argument("--workers", type=int, default=1, metavar="W", help="claims checked in W processes (same output)")
+    v.add_argument("--export-certificates", metavar="DIR",
+                   help="write each claim's polynomial steps as Macaulay2 (.m2) and Singular (.sing) scripts")
+    v.set_defaults(run=_cmd_verify)
 
     d = sub.add_parser("derive", help="constraint polynomials: minors of M for a family or a pattern",
                        description="Derive a constraint family of the paper as minors of M (eqs. 51/52) with "

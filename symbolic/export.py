@@ -619,3 +619,9 @@ FORMATS: dict[str, Callable[[Source], str]] = {
     "numpy": to_numpy,
     "c": to_c,
 }
+
+
+def cas_polynomial(terms: Terms, names: Sequence[str]) -> str:
+    """One polynomial {exponents: Fraction} as Macaulay2/Singular text (``^`` powers, ``(p/q)`` coefficients),
+    its terms in the fixed order of every writer here; `names` are the target system's identifiers."""
+    return _format_poly(_sorted_terms(terms), names, _power_monomial("^"), _cas_coeff)

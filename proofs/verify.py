@@ -1,0 +1,317 @@
+"""``mvrank verify``: run every claim's checks and decide its status, with the evidence.
+
+    mvrank verify [--quick] [--only ID ...] [--json] [--report FILE.md] [--seed S] [--workers W]
+                  [--export-certificates DIR]
+
+A claim's checks (`mvrank.proofs.claims.Claim`: `proof`, `refute`, `evidence`) run in one work unit; units go
+to a process pool (`--workers`) and come back in registry order, so the output does not depend on W. `Uses`
+steps are resolved afterwards from the statuses of the claims they cite (dependencies outside `--only` are run
+too). `decide` then gives the status:
+
+1. a step that raised → ``error`` (the run exits 1: a check failed to run);
+2. a confirmed counterexample (a refuting `Witness`, or a `Search`/`Sweep` that found one) → ``false-as-stated``,
+   unless the proof also checks, which is an inconsistency → ``error``;
+3. every proof step checks (and every step it `Uses` has an admissible status) → the claim's `sense`
+   (``proved`` or a weaker sense the certificate shows, such as ``holds-after-saturation``);
+4. a proof that does not check, with no counterexample → ``open`` (the failing step is the reason);
+5. no proof, and searches or sweeps that ran without a counterexample → ``verified``;
+6. otherwise ``open`` with the claim's `open_reason`.
+
+The JSON (`FORMAT`) holds no timings, so the same seed gives byte-identical JSON for any number of workers; the
+table and the Markdown report add the seconds each claim took.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import os
+import sys
+import threading
+import time
+import traceback
+from collections.abc import Callable, Iterable
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from typing import Any
+
+from mvrank import __version__
+from mvrank.proofs import registry
+from mvrank.proofs.claims import STATUSES, Claim, Size, Statement
+from mvrank.proofs.kernel import Step, Uses
+
+FORMAT = "mvrank-verify/1"
+PAPER = "Ma, Huang, Vidal, Košecká, Sastry, Rank Conditions on the Multiple-View Matrix, IJCV 2004"
+PARTS = ("proof", "refute", "evidence")
+
+
+@dataclass
+class StepRecord:
+    part: str
+    kind: str
+    text: str
+    certificate: bool
+    ok: bool | None = None
+    refutes: bool = False
+    detail: str = ""
+    data: dict[str, Any] = field(default_factory=dict)
+    error: str | None = None
+    uses: str | None = None
+    uses_statuses: tuple[str, ...] = ()
+    seconds: float = 0.0
+
+    def to_json(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"part": self.part, "kind": self.kind, "text": self.text, "ok": self.ok,
+                               "detail": self.detail}
+        if self.refutes:
+            out["refutes"] = True
+        if self.uses:
+            out["uses"] = self.uses
+        if self.error:
+            out["error"] = self.error
+        if self.data:
+            out["data"] = self.data
+        return out
+
+
+@dataclass
+class ClaimResult:
+    statement: Statement
+    claim: Claim
+    steps: list[StepRecord]
+    seconds: float
+    status: str = ""
+    reason: str = ""
+
+    def by_part(self, part: str) -> list[StepRecord]:
+        return [s for s in self.steps if s.part == part]
+
+
+def build_steps(claim: Claim, size: Size) -> list[tuple[str, Step]]:
+    out = []
+    for part in PARTS:
+        builder = getattr(claim, part)
+        if builder is not None:
+            out += [(part, s) for s in builder(size)]
+    return out
+
+
+def check_claim(claim_id: str, quick: bool, seed: int) -> tuple[list[StepRecord], float]:
+    """Build and check every step of one claim (the unit of work sent to a worker)."""
+    size = Size(quick, seed)
+    start = time.perf_counter()
+    _, claim = registry.claim(claim_id)
+    records: list[StepRecord] = []
+    try:
+        steps = build_steps(claim, size)
+    except Exception as exc:  # a builder that fails is a check that failed to run
+        return [StepRecord("proof", "build", "building the steps", True, error=_error(exc))], time.perf_counter() - start
+    for part, step in steps:
+        rec = StepRecord(part, step.kind, step.text, step.certificate)
+        t = time.perf_counter()
+        if isinstance(step, Uses):
+            rec.uses, rec.uses_statuses = step.claim, step.statuses
+        else:
+            try:
+                outcome = step.check()
+                rec.ok, rec.refutes, rec.detail, rec.data = outcome.ok, outcome.refutes, outcome.detail, outcome.data
+            except Exception as exc:
+                rec.error = _error(exc)
+        rec.seconds = time.perf_counter() - t
+        records.append(rec)
+    return records, time.perf_counter() - start
+
+
+def _error(exc: BaseException) -> str:
+    last = traceback.extract_tb(exc.__traceback__)[-1] if exc.__traceback__ else None
+    where = f" ({os.path.basename(last.filename)}:{last.lineno})" if last else ""
+    return f"{type(exc).__name__}: {exc}{where}"
+
+
+def decide(result: ClaimResult, statuses: dict[str, str]) -> tuple[str, str]:
+    """The status of a claim from its step records and the statuses of the claims it uses (see the module doc)."""
+    claim, steps = result.claim, result.steps
+    errors = [s for s in steps if s.error]
+    if errors:
+        return "error", f"{errors[0].kind} step failed to run: {errors[0].error}"
+    for s in steps:  # resolve Uses
+        if s.uses is not None:
+            got = statuses.get(s.uses)
+            s.ok = got in s.uses_statuses
+            s.detail = f"{s.uses}: {got}" + ("" if s.ok else f" (needs {' or '.join(s.uses_statuses)})")
+    refuting = [s for s in steps if s.refutes]
+    proof = result.by_part("proof")
+    failed = [s for s in proof if not s.ok]
+    proof_ok = bool(proof) and not failed and all(s.certificate for s in proof if s.uses is None)
+    if refuting and proof_ok:
+        return "error", f"inconsistent: the proof checks but {refuting[0].kind} step '{refuting[0].text}' refutes it"
+    if refuting:
+        return "false-as-stated", f"counterexample: {refuting[0].text}: {refuting[0].detail}"
+    if proof_ok:
+        return claim.sense, f"{len(proof)} proof step(s) checked"
+    if proof:
+        bad = failed[0] if failed else next(s for s in proof if not s.certificate)
+        why = "did not check" if failed else "is numeric evidence, not a certificate"
+        return "open", f"proof step '{bad.text}' {why}: {bad.detail}; no counterexample found"
+    checks = result.by_part("refute") + result.by_part("evidence")
+    if checks and all(s.ok for s in checks):
+        return "verified", f"{len(checks)} check(s), no counterexample"
+    if claim.open_reason:
+        return "open", claim.open_reason
+    bad = next(s for s in checks if not s.ok)
+    return "open", f"check '{bad.text}' did not hold: {bad.detail}"
+
+
+def _resolve(results: list[ClaimResult]) -> None:
+    """Decide every claim, dependencies first (`Uses`); a cycle is an error."""
+    statuses: dict[str, str] = {}
+    pending = {r.claim.id: r for r in results}
+    while pending:
+        ready = [r for r in pending.values()
+                 if all(s.uses in statuses or s.uses not in pending for s in r.steps if s.uses)]
+        if not ready:
+            for r in pending.values():
+                r.status, r.reason = "error", "circular Uses between claims: " + ", ".join(sorted(pending))
+            return
+        for r in ready:
+            r.status, r.reason = decide(r, statuses)
+            statuses[r.claim.id] = r.status
+            del pending[r.claim.id]
+
+
+def _context() -> Any:
+    if sys.platform.startswith("linux") and threading.active_count() == 1:
+        return multiprocessing.get_context("fork")
+    return multiprocessing.get_context("spawn")
+
+
+def run(only: list[str] | None = None, quick: bool = False, seed: int = 0, workers: int = 1,
+        progress: Callable[[Iterable[Any], int], Iterable[Any]] | None = None) -> list[ClaimResult]:
+    """Check the selected claims (and the claims they use) and decide their statuses."""
+    selected = registry.select(only)
+    todo = [c.id for _, c in selected]
+    done: dict[str, ClaimResult] = {}
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=_context()) if workers > 1 else None
+    try:
+        while todo:
+            if pool is None:
+                outcomes: Iterable[Any] = (check_claim(i, quick, seed) for i in todo)
+            else:
+                outcomes = pool.map(check_claim, todo, [quick] * len(todo), [seed] * len(todo))
+            if progress is not None:
+                outcomes = progress(outcomes, len(todo))
+            for cid, (steps, seconds) in zip(todo, outcomes, strict=True):
+                st, c = registry.claim(cid)
+                done[cid] = ClaimResult(st, c, steps, seconds)
+            missing = sorted({s.uses for r in done.values() for s in r.steps if s.uses and s.uses not in done})
+            for m in missing:
+                try:
+                    registry.claim(m)
+                except KeyError:
+                    raise KeyError(f"a Uses step cites the unknown claim {m}") from None
+            todo = missing
+    finally:
+        if pool is not None:
+            pool.shutdown()
+    _resolve(list(done.values()))
+    return [done[c.id] for _, c in selected]
+
+
+# --- output ---------------------------------------------------------------------------------------------------
+
+
+def summary(r: ClaimResult) -> str:
+    """One line of evidence for the table."""
+    parts = []
+    proof = [s for s in r.by_part("proof") if s.uses is None]
+    if proof:
+        parts.append(f"{sum(bool(s.ok) for s in proof)}/{len(proof)} certificate steps")
+    uses = [s.uses for s in r.steps if s.uses]
+    if uses:
+        parts.append("uses " + ", ".join(dict.fromkeys(u for u in uses if u)))
+    for s in r.by_part("refute") + r.by_part("evidence"):
+        if s.kind == "sweep":
+            parts.append(f"sweep {s.data.get('scenes', '?')} scenes: {s.data.get('counterexamples', '?')} counterexamples")
+        elif s.kind == "search":
+            parts.append("search: counterexample" if s.refutes else f"search {s.data.get('trials', '?')}: none")
+        elif s.kind == "witness":
+            parts.append("counterexample" if s.refutes else "witness")
+        else:
+            parts.append(s.kind)
+    if r.status in ("open", "error") and not parts:
+        parts.append(r.reason)
+    return "; ".join(parts)
+
+
+def to_json(results: list[ClaimResult], quick: bool, seed: int, only: list[str] | None) -> dict[str, Any]:
+    counts = {s: 0 for s in (*STATUSES, "error")}
+    statements: dict[str, dict[str, Any]] = {}
+    for r in results:
+        counts[r.status] += 1
+        st = r.statement
+        entry = statements.setdefault(st.id, {"id": st.id, "title": st.title, "where": st.where, "quote": st.quote,
+                                              "claims": []})
+        c = r.claim
+        witness = next((s.data for s in r.steps if s.refutes), None)
+        entry["claims"].append({
+            "id": c.id, "claim": c.claim, "quote": c.quote, "reading": c.reading, "hypotheses": list(c.hypotheses),
+            "status": r.status, "meaning": STATUSES.get(r.status, "a check failed to run"), "reason": r.reason,
+            "note": c.note, "summary": summary(r), "counterexample": witness,
+            "steps": [s.to_json() for s in r.steps]})
+    return {"format": FORMAT, "mvrank": __version__, "paper": PAPER, "quick": quick, "seed": seed,
+            "only": only or [], "statuses": STATUSES, "counts": {k: v for k, v in counts.items() if v},
+            "claims": len(results), "statements": list(statements.values())}
+
+
+def render_json(obj: dict[str, Any]) -> str:
+    return json.dumps(obj, indent=1, ensure_ascii=False, sort_keys=False) + "\n"
+
+
+def table(results: list[ClaimResult], width: int = 44) -> str:
+    head = ("claim", "status", "evidence", "s")
+    rows = [(r.claim.id, r.status, _clip(summary(r), width + 30), f"{r.seconds:.2f}") for r in results]
+    widths = [max(len(h), *(len(row[i]) for row in rows)) for i, h in enumerate(head)]
+    lines = ["  ".join(h.ljust(w) for h, w in zip(head, widths, strict=True)),
+             "  ".join("-" * w for w in widths)]
+    lines += ["  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip() for row in rows]
+    counts: dict[str, int] = {}
+    for r in results:
+        counts[r.status] = counts.get(r.status, 0) + 1
+    lines.append("")
+    lines.append(f"{len(results)} claims: " + ", ".join(f"{n} {s}" for s, n in counts.items()))
+    return "\n".join(lines)
+
+
+def _clip(text: str, n: int) -> str:
+    return text if len(text) <= n else text[: n - 1] + "…"
+
+
+def report(results: list[ClaimResult], quick: bool, seed: int) -> str:
+    """A Markdown page: per statement its quote, per claim the status, reading, hypotheses, evidence, witness."""
+    out = [f"# mvrank verify — {PAPER}", "",
+           f"mvrank {__version__}, {'quick' if quick else 'full'} run, seed {seed}. Statuses: "
+           + "; ".join(f"**{k}**: {v}" for k, v in STATUSES.items()) + ".", ""]
+    current = None
+    for r in results:
+        st, c = r.statement, r.claim
+        if st.id != current:
+            current = st.id
+            out += [f"## {st.id}: {st.title}" + (f" ({st.where})" if st.where else ""), "", f"> {st.quote}", ""]
+        out += [f"### `{c.id}` — {r.status}", "", f"**Claim.** {c.claim}", "", f"**The paper.** “{c.quote}”", "",
+                f"**Reading checked.** {c.reading}", "",
+                "**Hypotheses.** " + "; ".join(c.hypotheses) + ".", "",
+                f"**Status.** {r.status} — {STATUSES.get(r.status, 'a check failed to run')}. {r.reason} "
+                f"({r.seconds:.2f} s)", ""]
+        if c.note:
+            out += [f"**Note.** {c.note}", ""]
+        out.append("**Evidence.**")
+        out.append("")
+        for s in r.steps:
+            mark = "error" if s.error else ("refutes" if s.refutes else ("ok" if s.ok else "fails"))
+            out.append(f"- [{s.part}, {s.kind}, {mark}] {s.text}: {s.error or s.detail}")
+        witness = next((s.data for s in r.steps if s.refutes), None)
+        if witness:
+            out += ["", "**Counterexample.**", "", "```json", json.dumps(witness, indent=1, ensure_ascii=False)[:4000],
+                    "```"]
+        out.append("")
+    return "\n".join(out)
