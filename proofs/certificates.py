@@ -34,8 +34,7 @@ import flint
 
 from mvrank.linalg import Matrix
 from mvrank.output import write_atomically
-from mvrank.proofs.kernel import (BlockRank, Inverse, Kernel, Membership, Product, RankAtMost, Ring, Step,
-                                  Witness)
+from mvrank.proofs.kernel import BlockRank, Inverse, Kernel, Membership, Product, RankAtMost, Ring, Step, Witness
 from mvrank.symbolic.export import cas_polynomial, macaulay2_name
 
 EXPORTED = (Product, Inverse, BlockRank, Kernel, RankAtMost, Membership, Witness)

@@ -2,23 +2,22 @@
 
 A proof (`mvrank.proofs.claims.Claim.proof`) is a list of steps; a step is never asserted, always checked:
 
-| kind          | what `check` verifies                                                  | what it establishes                   |
-|---------------|------------------------------------------------------------------------|---------------------------------------|
-| `Product`     | A·B = C as polynomial matrices                                         | a matrix identity                     |
-| `Inverse`     | L·A = P (or A·L = P), P triangular with the stated diagonal            | full column (row) rank of A wherever  |
-|               |                                                                        | the diagonal entries are nonzero      |
-| `BlockRank`   | A with rows/columns permuted is [[P, X], [Y, Z]], P invertible (P·Q =  | rank A = k + rank Z                   |
-|               | diagonal of stated nonzero entries), X = 0 or Y = 0, Z = the target     |                                       |
-| `Kernel`      | M·K = 0 and K has full column rank (an `Inverse` of K)                  | rank M ≤ cols(M) − cols(K)            |
-| `RankAtMost`  | every (r+1)×(r+1) minor of M is the zero polynomial                    | rank M ≤ r at every point             |
-| `Membership`  | h·f = Σ qᵢ gᵢ (h = 1: plain membership)                                 | f ∈ (g) or f ∈ (g) : h^∞              |
-| `Witness`     | at one exact rational point: stated ranks, zeros and nonzeros           | a generic rank (a nonzero minor), or a |
-|               |                                                                        | counterexample to a claim             |
-| `Degrees`     | multidegrees / factorisations of polynomials in image groups           | a structural fact                     |
-| `Search`      | a claim's concrete predicate on seeded exact instances                  | a counterexample, or none in N trials |
-| `Sweep`       | `mvrank sweep`'s check over generator kinds (exact ranks)               | numeric evidence                      |
-| `Uses`        | the status of another claim (resolved after all claims ran)            | a dependency                          |
-| `AllViews`    | M for m views is the stack of its row groups, for m up to the bound    | the extension to every m (stated)     |
+- `Product`: A·B = C as polynomial matrices (a matrix identity);
+- `Inverse`: L·A = P (or A·L = P) with P triangular and the stated diagonal: A has full column (row) rank
+  wherever the diagonal entries are nonzero (a hypothesis of the claim; none granted: nonzero constants);
+- `BlockRank`: A with rows and columns permuted is [[P, X], [Y, Z]], P invertible (P·Q is the stated diagonal),
+  X = 0 or Y = 0, Z the stated matrix: rank A = k + rank Z;
+- `Kernel`: M·K = 0 and K of full column rank (an `Inverse` of K): rank M ≤ cols(M) − cols(K);
+- `RankAtMost`: every (r+1)×(r+1) minor of M is the zero polynomial: rank M ≤ r at every point;
+- `Membership`: h·f = Σ qᵢ gᵢ: f ∈ (g) (h = 1) or f ∈ (g) : h^∞;
+- `Witness`: at one exact rational point, the stated ranks, zeros and nonzeros: a generic rank (a nonzero minor
+  is a nonzero polynomial), or a counterexample to a claim;
+- `Degrees`: multidegrees or factorisations of polynomials (a structural fact);
+- `Search`: a claim's concrete predicate on seeded exact instances (a counterexample, or none in N trials);
+- `Sweep`: `mvrank sweep`'s check over generator kinds (numeric evidence);
+- `Uses`: the status of another claim (resolved after every claim ran);
+- `AllViews`: M for m views is the stack of its row groups for m up to the bound, and the stated argument that
+  extends the per-view facts to every m.
 
 Polynomials live in a `Ring` (a python-flint `fmpq_mpoly` context with named generators, degrevlex). Every
 step that states a polynomial fact can be written as a standalone Macaulay2 or Singular script
@@ -199,7 +198,8 @@ class Inverse(Step):
         diag = all(P[i][i] == self.ring.lift([[self.diagonal[i]]])[0][0] for i in range(n))
         ok = (lower or upper) and diag and _granted(self.diagonal, self.nonzero)
         what = "column" if self.side == "left" else "row"
-        return Outcome(ok, f"{'L·A' if self.side == 'left' else 'A·L'} is {'triangular' if lower or upper else 'not triangular'}"
+        product = "L·A" if self.side == "left" else "A·L"
+        return Outcome(ok, f"{product} is {'triangular' if lower or upper else 'not triangular'}"
                            f" with {'the stated' if diag else 'a different'} diagonal: full {what} rank {n} where "
                            f"{self.nonzero}")
 

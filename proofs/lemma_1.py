@@ -20,8 +20,19 @@ from mvrank.linalg import Matrix, Vector, dot, matvec
 from mvrank.matrix import Pattern, m_p, n_p
 from mvrank.proofs import configurations as cf
 from mvrank.proofs.claims import Claim, Size, Statement
-from mvrank.proofs.kernel import (AllViews, BlockRank, Inverse, Kernel, Product, Ring, Step, Uses, Witness,
-                                  block_diag, column)
+from mvrank.proofs.kernel import (
+    AllViews,
+    BlockRank,
+    Inverse,
+    Kernel,
+    Product,
+    Ring,
+    Step,
+    Uses,
+    Witness,
+    block_diag,
+    column,
+)
 from mvrank.proofs.searches import rank_search
 from mvrank.symbolic.symbols import symbol_names
 
@@ -97,14 +108,14 @@ def reduction_steps(m: int, hyp: str = "every x_i ≠ 0 (xᵢᵀxᵢ > 0 over �
                 "rank D_p N'_p = rank N'_p", Dp, Lp, [norms[i] for i in range(m - 1) for _ in range(3)], hyp, ring),
         Product(f"m = {m}: D_p·N'_p is the matrix of Section 3.1", Dp, Np, DN, ring),
         BlockRank(f"m = {m}: rank D_p N'_p = (m − 1) + rank M_p (the xᵢᵀxᵢ block is diagonal and invertible)",
-                  DN, rows, cols, m - 1, ring, Q=[[one if r == c else zero for c in range(m - 1)] for r in range(m - 1)],
-                  diagonal=norms, nonzero=hyp, target=Mp),
+                  DN, rows, cols, m - 1, ring,
+                  Q=[[one if r == c else zero for c in range(m - 1)] for r in range(m - 1)], diagonal=norms, nonzero=hyp, target=Mp),
     ]
 
 
 def stacked_points(m: int) -> tuple[Matrix, list[Matrix]]:
     """M_p for m views and its row groups built one view at a time (for `AllViews`)."""
-    ring, x, motions = free_images(m)
+    _, x, motions = free_images(m)
     return m_p(x, motions), [m_p([x[0], x[i]], [motions[i - 1]]) for i in range(1, m)]
 
 

@@ -105,7 +105,8 @@ def check_claim(claim_id: str, quick: bool, seed: int) -> tuple[list[StepRecord]
     try:
         steps = build_steps(claim, size)
     except Exception as exc:  # a builder that fails is a check that failed to run
-        return [StepRecord("proof", "build", "building the steps", True, error=_error(exc))], time.perf_counter() - start
+        failed = StepRecord("proof", "build", "building the steps", True, error=_error(exc))
+        return [failed], time.perf_counter() - start
     for part, step in steps:
         rec = StepRecord(part, step.kind, step.text, step.certificate)
         t = time.perf_counter()
@@ -231,7 +232,8 @@ def summary(r: ClaimResult) -> str:
         parts.append("uses " + ", ".join(dict.fromkeys(u for u in uses if u)))
     for s in r.by_part("refute") + r.by_part("evidence"):
         if s.kind == "sweep":
-            parts.append(f"sweep {s.data.get('scenes', '?')} scenes: {s.data.get('counterexamples', '?')} counterexamples")
+            parts.append(f"sweep {s.data.get('scenes', '?')} scenes: "
+                         f"{s.data.get('counterexamples', '?')} counterexamples")
         elif s.kind == "search":
             parts.append("search: counterexample" if s.refutes else f"search {s.data.get('trials', '?')}: none")
         elif s.kind == "witness":
