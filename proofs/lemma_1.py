@@ -109,7 +109,8 @@ def reduction_steps(m: int, hyp: str = "every x_i ≠ 0 (xᵢᵀxᵢ > 0 over �
         Product(f"m = {m}: D_p·N'_p is the matrix of Section 3.1", Dp, Np, DN, ring),
         BlockRank(f"m = {m}: rank D_p N'_p = (m − 1) + rank M_p (the xᵢᵀxᵢ block is diagonal and invertible)",
                   DN, rows, cols, m - 1, ring,
-                  Q=[[one if r == c else zero for c in range(m - 1)] for r in range(m - 1)], diagonal=norms, nonzero=hyp, target=Mp),
+                  Q=[[one if r == c else zero for c in range(m - 1)] for r in range(m - 1)],
+                  diagonal=norms, nonzero=hyp, target=Mp),
     ]
 
 

@@ -25,7 +25,8 @@ def generic(ring: Ring, rng: random.Random) -> dict[str, Any]:
 
 
 def rank_search(text: str, build: Callable[[int], Built], views: Sequence[int],
-                predicate: Callable[[dict[str, int], int], bool], trials: int, seed: int, sampler: Sampler = generic) -> Search:
+                predicate: Callable[[dict[str, int], int], bool], trials: int, seed: int,
+                sampler: Sampler = generic) -> Search:
     """`build(m)` → (ring, {name: matrix}); each trial picks m from `views`, a point from `sampler`, and checks
     `predicate({name: exact rank}, m)`."""
     cache: dict[int, Built] = {}
