@@ -65,4 +65,4 @@ def select(only: list[str] | None) -> list[tuple[Statement, Claim]]:
         else:
             out += [(st, c) for st, c in ((statement(i), c) for c in statement(i).claims) if (st, c) not in out]
     order = {sid: n for n, sid in enumerate(IDS)}
-    return sorted(out, key=lambda p: (order[p[0].id], p[0].claims.index(p[1])))
+    return sorted(out, key=lambda p: (order[p[0].id], [c.id for c in p[0].claims].index(p[1].id)))
