@@ -146,6 +146,9 @@ def test_decide_every_branch():
     assert verify.decide(_result(c, _rec("proof", ok=False), _rec("refute", refutes=True)), {})[0] == \
         "false-as-stated"
     assert verify.decide(_result(c, _rec("proof", ok=False)), {})[0] == "open"
+    # a counterexample whose supporting fact does not check is not accepted
+    assert verify.decide(_result(_claim(refute=lambda s: []), _rec("refute", refutes=True, kind="witness"),
+                                 _rec("evidence", ok=False)), {})[0] == "open"
     # numeric evidence inside a proof is not a certificate
     assert verify.decide(_result(c, _rec("proof", certificate=False, kind="sweep")), {})[0] == "open"
     assert verify.decide(_result(c, _rec("evidence", certificate=False, kind="sweep")), {})[0] == "verified"

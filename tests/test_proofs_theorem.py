@@ -1,0 +1,123 @@
+"""Group D proof modules: theorem-1, remark-1, remark-2, section-5.1 (quick sizes).
+
+Every claim's checks behave as its expected status says (Uses steps are resolved by mvrank.proofs.verify and skipped
+here), and deliberately false variants built through the factories fail their proofs and are refuted.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from mvrank.proofs import remark_1, remark_2, section_5_1, theorem_1
+from mvrank.proofs.claims import Claim, Size
+from mvrank.proofs.kernel import Outcome, Step, Uses
+
+QUICK = Size(quick=True)
+MODULES = (theorem_1, remark_1, remark_2, section_5_1)
+
+EXPECTED = {
+    "theorem-1/case-51-upper": "proved",
+    "theorem-1/case-51-lower": "proved",
+    "theorem-1/case-52-upper": "proved",
+    "theorem-1/bounds-attained": "proved",
+    "theorem-1/sweep": "verified",
+    "theorem-1/no-quadrilinear": "open",
+    "remark-1/same-bounds": "proved",
+    "remark-1/projective": "proved",
+    "remark-1/incidence-preserving": "open",
+    "remark-2/occlusion": "proved",
+    "remark-2/lines-for-point": "proved",
+    "remark-2/mismatch": "holds-generically",
+    "section-5.1/generic": "verified",
+    "section-5.1/rank-zero-points": "proved",
+    "section-5.1/rank-zero-lines": "proved",
+    "section-5.1/eq55": "verified",
+    "section-5.1/m-pl-unique-line": "false-as-stated",
+}
+
+
+def outcomes(steps: list[Step]) -> list[Outcome]:
+    return [s.check() for s in steps if not isinstance(s, Uses)]
+
+
+def status(claim: Claim, size: Size = QUICK) -> str:
+    """The decision of mvrank.proofs.verify, with every Uses taken as resolved."""
+    proof = outcomes(claim.proof(size)) if claim.proof else None
+    refute = outcomes(claim.refute(size)) if claim.refute else []
+    evidence = outcomes(claim.evidence(size)) if claim.evidence else []
+    for o in refute + evidence:
+        assert o.ok, f"{claim.id}: a witness, search or sweep did not check: {o.detail}"
+    refuted = any(o.refutes for o in refute + evidence)
+    proved = proof is not None and all(o.ok for o in proof)
+    if refuted:
+        assert not proved, f"{claim.id}: refuted and proved"
+        return "false-as-stated"
+    if proved:
+        return claim.sense
+    if proof is None and (refute or evidence):
+        return "verified"
+    return "open"
+
+
+def all_claims() -> list[Claim]:
+    return [c for mod in MODULES for c in mod.STATEMENT.claims]
+
+
+def test_every_claim_is_listed() -> None:
+    assert sorted(c.id for c in all_claims()) == sorted(EXPECTED)
+
+
+@pytest.mark.parametrize("claim", all_claims(), ids=lambda c: c.id)
+def test_claim_status(claim: Claim) -> None:
+    assert status(claim) == EXPECTED[claim.id]
+    if claim.proof:
+        for step, o in zip([s for s in claim.proof(QUICK) if not isinstance(s, Uses)],
+                           outcomes(claim.proof(QUICK)), strict=True):
+            assert o.ok, f"{claim.id}: {step.text}: {o.detail}"
+    if EXPECTED[claim.id] == "open":
+        assert claim.open_reason and claim.proof is None and claim.refute is None and claim.evidence is None
+
+
+def _fails_and_refuted(claim: Claim) -> None:
+    proof = outcomes(claim.proof(QUICK)) if claim.proof else []
+    assert claim.proof is None or not all(o.ok for o in proof), f"{claim.id}: the false variant's proof checks"
+    assert any(o.refutes for o in outcomes(claim.refute(QUICK))), f"{claim.id}: the false variant is not refuted"
+
+
+@pytest.mark.parametrize("claim", [
+    theorem_1.case_51_upper(bound=1),
+    theorem_1.case_52_upper(bound=0),
+    remark_1.same_bounds(drop=1),
+    remark_1.projective(singular=True),
+    remark_2.occlusion(drop=1),
+    section_5_1.generic(expected=0),
+], ids=lambda c: c.claim)
+def test_false_variants(claim: Claim) -> None:
+    _fails_and_refuted(claim)
+
+
+def test_false_variants_without_search() -> None:
+    # a sign flipped in the frame factor, a bound lowered, a mismatch claimed where no constraint exists
+    for claim in (remark_1.projective(sign=-1), remark_2.lines_for_point(bound_drop=1),
+                  remark_2.mismatch({"M_l": 2}), remark_2.mismatch({"M_lp": 2})):
+        assert not all(o.ok for o in outcomes(claim.proof(QUICK))), claim.id
+
+
+def test_case_51_lower_variant_refuted_by_degenerate_scenes() -> None:
+    claim = theorem_1.case_51_lower(lower=2)
+    assert any(o.refutes for o in outcomes(claim.refute(QUICK)))
+
+
+def test_unique_line_true_for_three_views_and_one_line() -> None:
+    assert not section_5_1.unique_line_witness(3, 0).check().refutes
+    one_line = section_5_1.unique_line_witness(4, 0, distinct=False).check()
+    assert one_line.ok and not one_line.refutes
+    assert section_5_1.unique_line_witness(4, 0).check().refutes
+
+
+def test_kernel_certificate_fails_for_lines_of_other_lines_with_line_d1() -> None:
+    # D_1 = l̂_1 and coimages of different lines through p: the three-vector kernel of case (52) does not apply
+    c = theorem_1.config(3)
+    assert not theorem_1.kernel_step(c, "l/l/l", 1).check().ok
+    assert theorem_1.kernel_step(c, "l/l/l", 2).check().ok
+    assert theorem_1.kernel_step(c, "l/L/L", 1).check().ok
