@@ -54,7 +54,7 @@ def main() -> None:
                 rows.append((float(parts[-1]), parts[0]))
             except ValueError:
                 pass
-    print("mvrank verify (whole command, best of %d)" % args.runs)
+    print(f"mvrank verify (whole command, best of {args.runs})")
     print(f"{'run':<28}{'seconds':>10}{'target':>10}{'target/measured':>18}")
     for name, t, target in (("--quick, 1 worker", quick, 15.0), ("full, 1 worker", full1, 120.0),
                             ("full, 2 workers", full2, 120.0)):

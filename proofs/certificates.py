@@ -60,6 +60,24 @@ def _fraction(v: Any) -> str:
     return str(q.p) if q.q == 1 else f"({q.p}/{q.q})"
 
 
+_CHUNK = 64  # terms per leaf of a balanced sum in Macaulay2
+
+
+def _balanced(terms: list, names: Sequence[str]) -> str:
+    """(a) + (b) summed as a balanced tree of chunks: Macaulay2 adds a long flat sum term by term, which is quadratic
+    in the number of terms (a 10⁵-term polynomial then takes minutes); a balanced sum costs n log n."""
+    if len(terms) <= _CHUNK:
+        return cas_polynomial(dict(terms), names)
+    mid = len(terms) // 2
+    return f"({_balanced(terms[:mid], names)}) + ({_balanced(terms[mid:], names)})"
+
+
+def _singular_number(text: str) -> str:
+    """An integer as p/1 in Singular: products of bare integer literals are evaluated in 32-bit int and overflow
+    silently, products of numbers are exact."""
+    return text if "/" in text else f"({text.strip('()')}/1)"
+
+
 class _Writer:
     """Lines of one script in one system ("m2" or "singular"); one ring per step."""
 
@@ -85,6 +103,22 @@ class _Writer:
         else:
             self.lines.append(f"ring r{self.rings} = 0, ({', '.join(self._names)}), dp;")
 
+    def point(self, ring: Ring, point: dict[str, Any]) -> None:
+        """A witness: the ring is QQ itself and each variable is written as its value."""
+        self.rings += 1
+        values = [_fraction(point[n]) for n in ring.names]
+        if self.system == "singular":
+            self._names = [_singular_number(v) if "/" not in v else v for v in values]
+        else:
+            self._names = [f"({v.strip('()')})" for v in values]
+        names = ", ".join(f"{n} = {_fraction(point[n])}" for n in ring.names)
+        for line in _wrap(f"at the point {names}"):
+            self.comment(line)
+        if self.system == "m2":
+            self.lines.append(f"R{self.rings} = QQ;")
+        else:
+            self.lines.append(f"ring r{self.rings} = 0, (t), dp;")
+
     def poly(self, p: Any) -> str:
         t = _terms(p)
         if not t:
@@ -93,6 +127,8 @@ class _Writer:
             f = t[()]
             return str(f.numerator) if f.denominator == 1 else f"({f.numerator}/{f.denominator})"
         full = {(k if k else (0,) * len(self._names)): v for k, v in t.items()}
+        if self.system == "m2" and len(full) > _CHUNK:
+            return _balanced(sorted(full.items(), key=lambda kv: (sum(kv[0]), kv[0]), reverse=True), self._names)
         return cas_polynomial(full, self._names)
 
     def matrix(self, name: str, M: Matrix) -> None:
@@ -120,10 +156,10 @@ class _Writer:
         self.check(f"{expr_m2} == 0", f"size(ideal({expr_singular})) == 0", what)
 
 
-def _sub(system: str, names_m2: Sequence[str], point: dict[str, Any], ring: Ring) -> str:
-    if system == "m2":
-        return "{" + ", ".join(f"{macaulay2_name(n)} => {_fraction(point[n])}" for n in ring.names) + "}"
-    return ", ".join(_fraction(point[n]) for n in ring.names)
+def _wrap(text: str, width: int = 110) -> list[str]:
+    import textwrap
+
+    return textwrap.wrap(text, width) or [""]
 
 
 def _inverse(w: _Writer, step: Inverse, tag: str) -> None:
@@ -212,25 +248,18 @@ def _step(w: _Writer, n: int, step: Step) -> None:
         w.check(f"h{tag}*f{tag} - ({rhs}) == 0", f"h{tag}*f{tag} - ({rhs}) == 0", f"step {n}: h·f = Σ qᵢgᵢ")
         w.check(f"f{tag} != 0", f"f{tag} != 0", f"step {n}: f is not the zero polynomial")
     elif isinstance(step, Witness):
-        w.ring(step.ring)
-        sub = _sub(w.system, w._names, step.point, step.ring)
-        if w.system == "singular":
-            w.lines.append(f"map e{tag} = r{w.rings}, {sub};")
+        # The polynomials are written with every variable replaced by its rational value, so the system evaluates
+        # them by rational arithmetic (expanding them over a ring of 70 variables first would take minutes).
+        w.point(step.ring, step.point)
         for i, (name, M, want) in enumerate(step.ranks):
             w.matrix(f"W{tag}x{i + 1}", M)
-            if w.system == "m2":
-                w.check(f"rank sub(W{tag}x{i + 1}, {sub}) == {want}", "", f"step {n}: rank {name} = {want}")
-            else:
-                w.lines.append(f"matrix E{tag}x{i + 1} = e{tag}(W{tag}x{i + 1});")
-                w.check("", f"rank(E{tag}x{i + 1}) == {want}", f"step {n}: rank {name} = {want}")
+            w.check(f"rank W{tag}x{i + 1} == {want}", f"rank(W{tag}x{i + 1}) == {want}",
+                    f"step {n}: rank {name} = {want}")
         for kind, polys in (("zero", step.zero), ("nonzero", step.nonzero)):
             for i, (name, p) in enumerate(polys):
                 w.scalar(f"p{tag}{kind[0]}{i + 1}", p)
                 op = "==" if kind == "zero" else "!="
-                if w.system == "m2":
-                    w.check(f"sub(p{tag}{kind[0]}{i + 1}, {sub}) {op} 0", "", f"step {n}: {name} {op} 0")
-                else:
-                    w.check("", f"e{tag}(p{tag}{kind[0]}{i + 1}) {op} 0", f"step {n}: {name} {op} 0")
+                w.check(f"p{tag}{kind[0]}{i + 1} {op} 0", f"p{tag}{kind[0]}{i + 1} {op} 0", f"step {n}: {name} {op} 0")
     else:
         w.comment(f"  not a polynomial identity; re-checked by `mvrank verify --only {w.claim_id}`")
 

@@ -39,19 +39,19 @@ class Size:
     seed: int = 0
 
     def views(self, family: str) -> int:
-        """The largest m for symbolic certificates: M_p and M_l up to 6, mixed and planar forms up to 4 (full);
-        3 for every family with ``--quick``."""
+        """The largest m for symbolic certificates: M_p and M_l up to 8, mixed and planar forms up to 5 (full; the
+        issue's floor is 6 and 4); 3 for every family with ``--quick``."""
         if self.quick:
             return 3
-        return {"points": 6, "lines": 6}.get(family, 4)
+        return {"points": 8, "lines": 8}.get(family, 5)
 
     @property
     def scenes(self) -> int:
-        return 60 if self.quick else 600
+        return 60 if self.quick else 4000
 
     @property
     def trials(self) -> int:
-        return 8 if self.quick else 40
+        return 8 if self.quick else 200
 
 
 Builder = Callable[[Size], list[Step]]
