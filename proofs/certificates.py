@@ -10,6 +10,7 @@ fact with the system's own arithmetic:
 | `Product`    | A·B − C = 0                                                                           |
 | `Inverse`    | P = L·A (A·L) is triangular with the stated diagonal                                   |
 | `BlockRank`  | the permuted blocks: P·Q = diag, X = 0 or Y = 0, Z = the stated matrix                |
+| `BlockLowerBound` | C is A's block with its triangular inverse, the bottom-right block is 0, Z as stated |
 | `Kernel`     | M·K = 0, and K's inverse as above                                                     |
 | `RankAtMost` | every (r+1)-minor is 0                                                                |
 | `Membership` | h·f − Σ qᵢgᵢ = 0                                                                       |
@@ -34,10 +35,21 @@ import flint
 
 from mvrank.linalg import Matrix
 from mvrank.output import write_atomically
-from mvrank.proofs.kernel import BlockRank, Inverse, Kernel, Membership, Product, RankAtMost, Ring, Step, Witness
+from mvrank.proofs.kernel import (
+    BlockLowerBound,
+    BlockRank,
+    Inverse,
+    Kernel,
+    Membership,
+    Product,
+    RankAtMost,
+    Ring,
+    Step,
+    Witness,
+)
 from mvrank.symbolic.export import cas_polynomial, macaulay2_name
 
-EXPORTED = (Product, Inverse, BlockRank, Kernel, RankAtMost, Membership, Witness)
+EXPORTED = (Product, Inverse, BlockRank, BlockLowerBound, Kernel, RankAtMost, Membership, Witness)
 
 
 def file_stem(claim_id: str) -> str:
@@ -229,6 +241,24 @@ def _step(w: _Writer, n: int, step: Step) -> None:
             w.matrix(f"T{tag}", step.ring.lift(step.target))
             w.zero_matrix(f"Z{tag} - T{tag}", f"Z{tag} - T{tag}", f"step {n}: Z is the stated matrix")
         w.comment("(the permuted blocks were written out by mvrank from A; the rank identity is rank A = k + rank Z)")
+    elif isinstance(step, BlockLowerBound):
+        w.ring(step.ring)
+        A = step.ring.lift(step.A)
+        w.matrix(f"F{tag}", A)
+        _inverse(w, step.inverse, tag)  # A{tag} = C with its left inverse
+        def sub(rows: Sequence[int], cols: Sequence[int]) -> str:
+            if w.system == "m2":
+                return f"submatrix(F{tag}, {{{', '.join(map(str, rows))}}}, {{{', '.join(map(str, cols))}}})"
+            r1 = ", ".join(str(r + 1) for r in rows)
+            c1 = ", ".join(str(c + 1) for c in cols)
+            return f"submat(F{tag}, intvec({r1}), intvec({c1}))"
+
+        w.zero_matrix(f"{sub(step.top, step.right)} - A{tag}", f"{sub(step.top, step.right)} - A{tag}",
+                      f"step {n}: C is the block of A")
+        w.zero_matrix(sub(step.bottom, step.right), sub(step.bottom, step.right), f"step {n}: bottom-right block = 0")
+        w.matrix(f"T{tag}", step.ring.lift(step.target))
+        w.zero_matrix(f"{sub(step.bottom, step.left)} - T{tag}", f"{sub(step.bottom, step.left)} - T{tag}",
+                      f"step {n}: Z is the stated matrix")
     elif isinstance(step, RankAtMost):
         w.ring(step.ring)
         w.matrix(f"M{tag}", step.M)
@@ -291,6 +321,8 @@ def scripts(claim_id: str, steps: Sequence[tuple[str, Step]]) -> dict[str, str] 
         w.comment("Each check stops the script with an error if it fails; a clean exit means every step holds.")
         if system == "m2":
             w.comment("Macaulay2 identifiers cannot hold '_': each '_' of an mvrank name is written 'u'.")
+        else:
+            w.lines.append('LIB "matrix.lib";  // submat')
         for n, (part, step) in enumerate(steps, start=1):
             if part == "proof" or isinstance(step, Witness):
                 _step(w, n, step)

@@ -30,6 +30,7 @@ from mvrank.proofs import configurations as cf
 from mvrank.proofs.claims import Claim, Size, Statement
 from mvrank.proofs.corollary_5 import KINDS
 from mvrank.proofs.kernel import (
+    Factorisation,
     Inverse,
     Kernel,
     Product,
@@ -43,7 +44,7 @@ from mvrank.proofs.kernel import (
     exact_rank,
     vector_names,
 )
-from mvrank.proofs.lemma_3 import Factorisation, inclusion_kernel, kernel_inclusion
+from mvrank.proofs.lemma_3 import inclusion_kernel, kernel_inclusion
 from mvrank.symbolic.families import derive
 from mvrank.symbolic.structure import group_of, is_image_group
 

@@ -12,7 +12,9 @@ A proof (`mvrank.proofs.claims.Claim.proof`) is a list of steps; a step is never
 - `Membership`: h·f = Σ qᵢ gᵢ: f ∈ (g) (h = 1) or f ∈ (g) : h^∞;
 - `Witness`: at one exact rational point, the stated ranks, zeros and nonzeros: a generic rank (a nonzero minor
   is a nonzero polynomial), or a counterexample to a claim;
+- `BlockLowerBound`: A = [[B, C], [Z, 0]] with C of full column rank (an `Inverse`): rank A ≥ cols(C) + rank Z;
 - `Degrees`: multidegrees or factorisations of polynomials (a structural fact);
+- `Factorisation`: a structural fact computed when checked; with ``refutes=True`` its holding refutes a claim;
 - `Search`: a claim's concrete predicate on seeded exact instances (a counterexample, or none in N trials);
 - `Sweep`: `mvrank sweep`'s check over generator kinds (numeric evidence);
 - `Uses`: the status of another claim (resolved after every claim ran);
@@ -486,6 +488,63 @@ class AllViews(Step):
                              f"{self.argument}")
 
 
+@dataclass
+class BlockLowerBound(Step):
+    """rank A ≥ rank C + rank Z: A with rows `top` + `bottom` and columns `left` + `right` is [[B, C], [Z, 0]].
+
+    C (rows `top`, columns `right`) has full column rank by `inverse` (an `Inverse` whose matrix equals C), Z (rows
+    `bottom`, columns `left`) must equal `target`. Why the bound holds: take columns of Z that are independent and
+    the columns of C; a vanishing combination has, in the bottom rows, a vanishing combination of the chosen
+    columns of Z (the bottom-right block is zero), so those coefficients are 0, and then the C part is 0 too.
+    """
+
+    text: str
+    A: Matrix
+    top: Sequence[int]
+    bottom: Sequence[int]
+    left: Sequence[int]
+    right: Sequence[int]
+    inverse: Inverse
+    target: Matrix
+    ring: Ring
+    kind: str = "block-lower-bound"
+
+    def check(self) -> Outcome:
+        A = self.ring.lift(self.A)
+        rows_ok = sorted([*self.top, *self.bottom]) == list(range(len(A)))
+        cols_ok = sorted([*self.left, *self.right]) == list(range(len(A[0])))
+        if not (rows_ok and cols_ok):
+            return Outcome(False, "top/bottom rows or left/right columns do not partition A")
+        C = [[A[r][c] for c in self.right] for r in self.top]
+        Z = [[A[r][c] for c in self.left] for r in self.bottom]
+        zero = all(A[r][c] == 0 for r in self.bottom for c in self.right)
+        inv = self.inverse.check()
+        same = self.inverse.side == "left" and self.ring.lift(self.inverse.A) == C
+        target = self.ring.lift(self.target) == Z
+        ok = rows_ok and cols_ok and zero and inv.ok and same and target
+        parts = ["bottom-right block zero" if zero else "bottom-right block NOT zero",
+                 f"C ({len(C)}×{len(C[0])}): {inv.detail}" if same else "the inverse is not a left inverse of C",
+                 "Z is the stated matrix" if target else "Z differs from the stated matrix"]
+        return Outcome(ok, "; ".join(parts) + f": rank A ≥ {len(self.right)} + rank Z", data={"bound": len(self.right)})
+
+
+@dataclass
+class Factorisation(Step):
+    """A structural fact computed when checked: `run()` → (holds, detail, data). With ``refutes=True`` the fact, when
+    it holds, is a counterexample to the claim (the outcome is then ``refutes=True``), as a `Search` that found one."""
+
+    text: str
+    run: Callable[[], tuple[bool, str, dict[str, Any]]]
+    refutes: bool = False
+    kind: str = "factorisation"
+
+    def check(self) -> Outcome:
+        holds, detail, data = self.run()
+        if self.refutes:
+            return Outcome(True, detail, refutes=holds, data=data)
+        return Outcome(holds, detail, data=data)
+
+
 # --- helpers used by the statement modules -------------------------------------------------------------------
 
 
@@ -517,6 +576,31 @@ def nonzero_minor(M: Matrix, ring: Ring, point: dict[str, Any], size: int) -> tu
     raise ValueError(f"no nonzero {size}×{size} minor at the point")
 
 
-__all__ = ["AllViews", "BlockRank", "Degrees", "Inverse", "Kernel", "Membership", "Outcome", "Product",
-           "RankAtMost", "Ring", "Search", "Step", "Sweep", "Uses", "Witness", "block_diag", "camera_names",
-           "column", "evaluate", "exact_rank", "matrix_names", "nonzero_minor", "transpose", "vector_names"]
+__all__ = [
+    "AllViews",
+    "BlockLowerBound",
+    "BlockRank",
+    "Degrees",
+    "Factorisation",
+    "Inverse",
+    "Kernel",
+    "Membership",
+    "Outcome",
+    "Product",
+    "RankAtMost",
+    "Ring",
+    "Search",
+    "Step",
+    "Sweep",
+    "Uses",
+    "Witness",
+    "block_diag",
+    "camera_names",
+    "column",
+    "evaluate",
+    "exact_rank",
+    "matrix_names",
+    "nonzero_minor",
+    "transpose",
+    "vector_names",
+]

@@ -24,8 +24,7 @@ from __future__ import annotations
 
 import random
 from collections import Counter
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from collections.abc import Sequence
 from typing import Any
 
 import flint
@@ -37,11 +36,12 @@ from mvrank.proofs import configurations as cf
 from mvrank.proofs.claims import Claim, Size, Statement
 from mvrank.proofs.kernel import (
     AllViews,
+    BlockLowerBound,
     BlockRank,
     Degrees,
+    Factorisation,
     Inverse,
     Kernel,
-    Outcome,
     Product,
     RankAtMost,
     Ring,
@@ -158,63 +158,6 @@ def kernel_inclusion(ring: Ring, M: Matrix, X: Vector, W: Any, l1: Vector, what:
                   [dot(l1, l1), W * dot(l1, l1), dot(e, e) + extra[3] * extra[3]],
                   "l_1 ≠ 0, W ≠ 0 and w₃ ≠ 0 (over ℝ; w_V = (V × l_1, 0) ≠ 0 as V ≠ 0 is ⊥ l_1)", ring)
     return [Kernel(f"{what}: M·[w_l, w_X, w₃] = 0: rank ≤ {len(M[0]) - 3}", M, K3, inv, ring)]
-
-
-@dataclass
-class BlockLowerBound(Step):
-    """rank A ≥ rank C + rank Z: A with rows `top` + `bottom` and columns `left` + `right` is [[B, C], [Z, 0]].
-
-    C (rows `top`, columns `right`) has full column rank by `inverse` (an `Inverse` whose matrix equals C), Z (rows
-    `bottom`, columns `left`) must equal `target`. Why the bound holds: take columns of Z that are independent and
-    the columns of C; a vanishing combination has, in the bottom rows, a vanishing combination of the chosen
-    columns of Z (the bottom-right block is zero), so those coefficients are 0, and then the C part is 0 too.
-    """
-
-    text: str
-    A: Matrix
-    top: Sequence[int]
-    bottom: Sequence[int]
-    left: Sequence[int]
-    right: Sequence[int]
-    inverse: Inverse
-    target: Matrix
-    ring: Ring
-    kind: str = "block-lower-bound"
-
-    def check(self) -> Outcome:
-        A = self.ring.lift(self.A)
-        rows_ok = sorted([*self.top, *self.bottom]) == list(range(len(A)))
-        cols_ok = sorted([*self.left, *self.right]) == list(range(len(A[0])))
-        if not (rows_ok and cols_ok):
-            return Outcome(False, "top/bottom rows or left/right columns do not partition A")
-        C = [[A[r][c] for c in self.right] for r in self.top]
-        Z = [[A[r][c] for c in self.left] for r in self.bottom]
-        zero = all(A[r][c] == 0 for r in self.bottom for c in self.right)
-        inv = self.inverse.check()
-        same = self.inverse.side == "left" and self.ring.lift(self.inverse.A) == C
-        target = self.ring.lift(self.target) == Z
-        ok = rows_ok and cols_ok and zero and inv.ok and same and target
-        parts = ["bottom-right block zero" if zero else "bottom-right block NOT zero",
-                 f"C ({len(C)}×{len(C[0])}): {inv.detail}" if same else "the inverse is not a left inverse of C",
-                 "Z is the stated matrix" if target else "Z differs from the stated matrix"]
-        return Outcome(ok, "; ".join(parts) + f": rank A ≥ {len(self.right)} + rank Z", data={"bound": len(self.right)})
-
-
-@dataclass
-class Factorisation(Step):
-    """A structural fact computed when checked: `run()` → (holds, detail, data). With ``refutes=True`` the fact, when
-    it holds, is a counterexample to the claim (the outcome is then ``refutes=True``), as a `Search` that found one."""
-
-    text: str
-    run: Callable[[], tuple[bool, str, dict[str, Any]]]
-    refutes: bool = False
-    kind: str = "factorisation"
-
-    def check(self) -> Outcome:
-        holds, detail, data = self.run()
-        if self.refutes:
-            return Outcome(True, detail, refutes=holds, data=data)
-        return Outcome(holds, detail, data=data)
 
 
 def views_of(m: int) -> list[int]:
