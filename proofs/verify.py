@@ -36,6 +36,8 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any
 
+import flint
+
 from mvrank import __version__
 from mvrank.proofs import registry
 from mvrank.proofs.claims import STATUSES, Claim, Size, Statement
@@ -116,12 +118,26 @@ def check_claim(claim_id: str, quick: bool, seed: int) -> tuple[list[StepRecord]
         else:
             try:
                 outcome = step.check()
-                rec.ok, rec.refutes, rec.detail, rec.data = outcome.ok, outcome.refutes, outcome.detail, outcome.data
+                rec.ok, rec.refutes, rec.detail = outcome.ok, outcome.refutes, outcome.detail
+                rec.data = plain(outcome.data)
             except Exception as exc:
                 rec.error = _error(exc)
         rec.seconds = time.perf_counter() - t
         records.append(rec)
     return records, time.perf_counter() - start
+
+
+def plain(value: Any) -> Any:
+    """Step data as JSON values: python-flint integers become ints, rationals and other numbers strings."""
+    if isinstance(value, dict):
+        return {str(k): plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [plain(v) for v in value]
+    if isinstance(value, (str, bool, int, float)) or value is None:
+        return value
+    if isinstance(value, flint.fmpz):
+        return int(value)
+    return str(value)
 
 
 def _error(exc: BaseException) -> str:

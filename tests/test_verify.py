@@ -59,6 +59,19 @@ def test_every_claim_has_a_status_with_evidence(quick):
             assert r.reason, r.claim.id
 
 
+def test_the_whole_json_and_report_render(quick):
+    obj = json.loads(verify.render_json(verify.to_json(quick, True, 0, None)))
+    assert obj["claims"] == len(quick) and sum(obj["counts"].values()) == len(quick)
+    listed = [c["id"] for st in obj["statements"] for c in st["claims"]]
+    assert listed == [r.claim.id for r in quick]
+    for st in obj["statements"]:
+        for c in st["claims"]:
+            assert c["status"] and c["reason"] and c["quote"] and c["reading"]
+            if c["status"] == "false-as-stated":
+                assert c["counterexample"] is not None
+    assert "## section-5.2" in verify.report(quick, True, 0)
+
+
 def test_none_proved_without_a_checked_certificate(quick):
     statuses = {r.claim.id: r.status for r in quick}
     for r in quick:
