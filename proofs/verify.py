@@ -100,10 +100,14 @@ def build_steps(claim: Claim, size: Size) -> list[tuple[str, Step]]:
 
 
 def check_claim(claim_id: str, quick: bool, seed: int) -> tuple[list[StepRecord], float]:
-    """Build and check every step of one claim (the unit of work sent to a worker)."""
-    size = Size(quick, seed)
-    start = time.perf_counter()
+    """Build and check every step of one registered claim (the unit of work sent to a worker)."""
     _, claim = registry.claim(claim_id)
+    return check(claim, Size(quick, seed))
+
+
+def check(claim: Claim, size: Size) -> tuple[list[StepRecord], float]:
+    """Build and check every step of a claim (registered or not: the tests' false variants go through here)."""
+    start = time.perf_counter()
     records: list[StepRecord] = []
     try:
         steps = build_steps(claim, size)

@@ -222,3 +222,35 @@ def test_cli_export(tmp_path):
     assert proc.returncode == 0, proc.stderr
     assert (out / "lemma-1--rank-identity.m2").exists() and (out / "lemma-1--rank-identity.sing").exists()
     assert "certificate scripts" in proc.stderr
+
+
+# --- negative controls, through the same decision as `mvrank verify` -----------------------------------------
+
+
+def _variants():
+    from mvrank.proofs import corollary_1, lemma_1, lemma_2, lemma_3, lemma_4, theorem_1
+
+    return [
+        ("lemma-1, bound lowered by one", lemma_1.upper_bound(0)),
+        ("lemma-1, hypothesis x_i ≠ 0 dropped", lemma_1.rank_identity(allow_zero=True)),
+        ("lemma-2, bound lowered by one", lemma_2.upper_bound(0)),
+        ("lemma-2, hypothesis l_1 ≠ 0 dropped", lemma_2.rank_identity(allow_zero=True)),
+        ("lemma-3, upper bound lowered by one", lemma_3.upper_bound(1)),
+        ("lemma-3, hypothesis R_i invertible dropped", lemma_3.lower_bound(invertible=False)),
+        ("lemma-4, bound lowered by one", lemma_4.upper_bound(0)),
+        ("(41) with a factor dropped", lemma_4.point_line_line(drop="l_jᵀT_j")),
+        ("(19) with the wrong sign", corollary_1.trilinear_form(sign=1)),
+        ("theorem-1 case (51), bound lowered by one", theorem_1.case_51_upper(1)),
+        ("theorem-1 case (52), bound lowered by one", theorem_1.case_52_upper(0)),
+    ]
+
+
+@pytest.mark.parametrize("name, variant", _variants(), ids=[n for n, _ in _variants()])
+def test_false_variants_are_caught_as_false_as_stated(name, variant, quick):
+    statuses = {r.claim.id: r.status for r in quick}
+    st, _ = registry.claim(variant.id)
+    steps, seconds = verify.check(variant, Size(quick=True))
+    status, reason = verify.decide(verify.ClaimResult(st, variant, steps, seconds), statuses)
+    assert status == "false-as-stated", (name, status, reason)
+    witness = next(s for s in steps if s.refutes)
+    assert witness.data, name
