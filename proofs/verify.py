@@ -10,7 +10,8 @@ too). `decide` then gives the status:
 
 1. a step that raised → ``error`` (the run exits 1: a check failed to run);
 2. a confirmed counterexample (a refuting `Witness`, or a `Search`/`Sweep` that found one) → ``false-as-stated``,
-   unless the proof also checks, which is an inconsistency → ``error``, or a certificate step beside it in
+   unless the proof also checks, which is an inconsistency → ``error`` (as is a checked proof beside a search,
+   sweep or witness that does not hold), or a certificate step beside it in
    `refute`/`evidence` (a fact the counterexample rests on) does not check → ``open``;
 3. every proof step checks (and every step it `Uses` has an admissible status) → the claim's `sense`
    (``proved`` or a weaker sense the certificate shows, such as ``holds-after-saturation``);
@@ -167,6 +168,10 @@ def decide(result: ClaimResult, statuses: dict[str, str]) -> tuple[str, str]:
     proof_ok = bool(proof) and not failed and all(s.certificate for s in proof if s.uses is None)
     if refuting and proof_ok:
         return "error", f"inconsistent: the proof checks but {refuting[0].kind} step '{refuting[0].text}' refutes it"
+    broken = [s for s in result.by_part("refute") + result.by_part("evidence") if not s.ok and not s.refutes]
+    if proof_ok and broken:
+        return "error", (f"inconsistent: the proof checks but the {broken[0].kind} step '{broken[0].text}' beside it "
+                         f"did not: {broken[0].detail}")
     support = [s for s in result.by_part("refute") + result.by_part("evidence")
                if s.certificate and s.uses is None and not s.refutes and not s.ok]
     if refuting and support:

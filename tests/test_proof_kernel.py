@@ -146,6 +146,9 @@ def test_decide_every_branch():
     assert verify.decide(_result(c, _rec("proof", ok=False), _rec("refute", refutes=True)), {})[0] == \
         "false-as-stated"
     assert verify.decide(_result(c, _rec("proof", ok=False)), {})[0] == "open"
+    # a checked proof beside evidence that does not hold (a generator's unexpected rank) is an inconsistency
+    assert verify.decide(_result(c, _rec("proof"), _rec("evidence", ok=False, kind="sweep", certificate=False)),
+                         {})[0] == "error"
     # a counterexample whose supporting fact does not check is not accepted
     assert verify.decide(_result(_claim(refute=lambda s: []), _rec("refute", refutes=True, kind="witness"),
                                  _rec("evidence", ok=False)), {})[0] == "open"

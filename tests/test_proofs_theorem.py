@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from mvrank.proofs import remark_1, remark_2, section_5_1, theorem_1
+from mvrank.proofs import remark_1, remark_2, section_5_1, theorem_1, verify
 from mvrank.proofs.claims import Claim, Size
 from mvrank.proofs.kernel import Outcome, Step, Uses
 
@@ -40,23 +40,10 @@ def outcomes(steps: list[Step]) -> list[Outcome]:
     return [s.check() for s in steps if not isinstance(s, Uses)]
 
 
-def status(claim: Claim, size: Size = QUICK) -> str:
-    """The decision of mvrank.proofs.verify, with every Uses taken as resolved."""
-    proof = outcomes(claim.proof(size)) if claim.proof else None
-    refute = outcomes(claim.refute(size)) if claim.refute else []
-    evidence = outcomes(claim.evidence(size)) if claim.evidence else []
-    for o in refute + evidence:
-        assert o.ok, f"{claim.id}: a witness, search or sweep did not check: {o.detail}"
-    refuted = any(o.refutes for o in refute + evidence)
-    proved = proof is not None and all(o.ok for o in proof)
-    if refuted:
-        assert not proved, f"{claim.id}: refuted and proved"
-        return "false-as-stated"
-    if proved:
-        return claim.sense
-    if proof is None and (refute or evidence):
-        return "verified"
-    return "open"
+@pytest.fixture(scope="module")
+def decided() -> dict[str, str]:
+    """`mvrank verify`'s own decision for these statements (their Uses resolved by the runner)."""
+    return {r.claim.id: r.status for r in verify.run([m.STATEMENT.id for m in MODULES], quick=True)}
 
 
 def all_claims() -> list[Claim]:
@@ -68,8 +55,8 @@ def test_every_claim_is_listed() -> None:
 
 
 @pytest.mark.parametrize("claim", all_claims(), ids=lambda c: c.id)
-def test_claim_status(claim: Claim) -> None:
-    assert status(claim) == EXPECTED[claim.id]
+def test_claim_status(claim: Claim, decided: dict[str, str]) -> None:
+    assert decided[claim.id] == EXPECTED[claim.id]
     if claim.proof:
         for step, o in zip([s for s in claim.proof(QUICK) if not isinstance(s, Uses)],
                            outcomes(claim.proof(QUICK)), strict=True):
