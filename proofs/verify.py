@@ -273,7 +273,8 @@ def summary(r: ClaimResult) -> str:
             parts.append(s.kind)
     if r.status in ("open", "error") and not parts:
         parts.append(r.reason)
-    return "; ".join(parts)
+    counted = {p: parts.count(p) for p in parts}  # "witness; witness; witness" → "3 witnesses"
+    return "; ".join(p if n == 1 else f"{n} {p}es" if p.endswith("s") else f"{n} {p}s" for p, n in counted.items())
 
 
 def to_json(results: list[ClaimResult], quick: bool, seed: int, only: list[str] | None) -> dict[str, Any]:
