@@ -9,6 +9,7 @@ a multiplier dropped): their proofs must fail and their searches or witnesses mu
 from __future__ import annotations
 
 import pytest
+from expected_statuses import EXPECTED
 
 from mvrank.linalg import cross
 from mvrank.matrix import m_p
@@ -22,18 +23,7 @@ CLAIMS = {c.id: c for mod in MODULES for c in mod.STATEMENT.claims}
 FALSE_AS_STATED = {"corollary-1/generators-as-written"}
 OPEN = {"corollary-1/generators"}
 KNOWN = set(CLAIMS) | {c.id for c in lemma_1.STATEMENT.claims}
-STATUSES = {
-    "comment-1/epipolar-normals": "proved",
-    "comment-1/kernel-depth": "proved",
-    "corollary-1/two-and-three-view": "holds-set-theoretically",
-    "corollary-1/trilinear-implies-bilinear": "proved",
-    "corollary-1/trilinear-form": "proved",
-    "corollary-1/generators": "open",
-    "corollary-1/generators-as-written": "false-as-stated",
-    "corollary-1/quadrilinear": "holds-after-saturation",
-    "corollary-2/rank-one-unique": "proved",
-    "corollary-2/rank-zero-line": "proved",
-}
+STATUSES = {cid: status for cid, status in EXPECTED.items() if cid.split("/")[0] in {m.STATEMENT.id for m in MODULES}}
 
 
 def run(steps: list[Step]) -> list[tuple[Step, Outcome]]:

@@ -7,6 +7,7 @@ here), and deliberately false variants built through the factories fail their pr
 from __future__ import annotations
 
 import pytest
+from expected_statuses import EXPECTED as ALL_EXPECTED
 
 from mvrank.proofs import remark_1, remark_2, section_5_1, theorem_1, verify
 from mvrank.proofs.claims import Claim, Size
@@ -15,25 +16,8 @@ from mvrank.proofs.kernel import Outcome, Step, Uses
 QUICK = Size(quick=True)
 MODULES = (theorem_1, remark_1, remark_2, section_5_1)
 
-EXPECTED = {
-    "theorem-1/case-51-upper": "proved",
-    "theorem-1/case-51-lower": "proved",
-    "theorem-1/case-52-upper": "proved",
-    "theorem-1/bounds-attained": "proved",
-    "theorem-1/sweep": "verified",
-    "theorem-1/no-quadrilinear": "open",
-    "remark-1/same-bounds": "proved",
-    "remark-1/projective": "proved",
-    "remark-1/incidence-preserving": "open",
-    "remark-2/occlusion": "proved",
-    "remark-2/lines-for-point": "proved",
-    "remark-2/mismatch": "holds-generically",
-    "section-5.1/generic": "verified",
-    "section-5.1/rank-zero-points": "proved",
-    "section-5.1/rank-zero-lines": "proved",
-    "section-5.1/eq55": "verified",
-    "section-5.1/m-pl-unique-line": "false-as-stated",
-}
+EXPECTED = {cid: status for cid, status in ALL_EXPECTED.items()
+            if cid.split("/")[0] in {m.STATEMENT.id for m in MODULES}}
 
 
 def outcomes(steps: list[Step]) -> list[Outcome]:

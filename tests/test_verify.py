@@ -13,6 +13,7 @@ import subprocess
 import sys
 
 import pytest
+from expected_statuses import EXPECTED
 
 from mvrank.cli import main
 from mvrank.proofs import certificates, registry, verify
@@ -20,77 +21,6 @@ from mvrank.proofs.claims import STATUSES, Size
 
 DESIGN_IDS = ["lemma-1", "lemma-2", "lemma-3", "lemma-4", *(f"corollary-{i}" for i in range(1, 8)), "theorem-1",
               "comment-1", "comment-2", "comment-3", "remark-1", "remark-2", "section-5.1", "section-5.2"]
-#: Every claim's status (quick run, seed 0): a change of any status must be deliberate.
-EXPECTED = {
-    "lemma-1/rank-identity": "proved",
-    "lemma-1/upper-bound": "proved",
-    "lemma-1/generic-rank": "proved",
-    "comment-1/epipolar-normals": "proved",
-    "comment-1/kernel-depth": "proved",
-    "corollary-1/two-and-three-view": "holds-set-theoretically",
-    "corollary-1/trilinear-implies-bilinear": "proved",
-    "corollary-1/trilinear-form": "proved",
-    "corollary-1/generators": "open",
-    "corollary-1/generators-as-written": "false-as-stated",
-    "corollary-1/quadrilinear": "holds-after-saturation",
-    "corollary-2/rank-one-unique": "proved",
-    "corollary-2/rank-zero-line": "proved",
-    "lemma-2/rank-identity": "proved",
-    "lemma-2/upper-bound": "proved",
-    "lemma-2/generic-rank": "proved",
-    "comment-2/direction": "proved",
-    "comment-2/distance-scale": "proved",
-    "comment-2/distance": "false-as-stated",
-    "corollary-3/three-view": "holds-set-theoretically",
-    "corollary-3/trilinear-forms": "proved",
-    "corollary-3/trilinear-not-sufficient": "proved",
-    "corollary-3/no-two-view": "proved",
-    "corollary-3/only-constraints": "open",
-    "comment-3/rotation-only": "proved",
-    "comment-3/contained": "proved",
-    "corollary-4/rank-one-unique": "proved",
-    "corollary-4/rank-zero-plane": "proved",
-    "lemma-3/upper-bound": "proved",
-    "lemma-3/lower-bound": "proved",
-    "lemma-3/rank-relation": "proved",
-    "lemma-3/generic-rank": "proved",
-    "lemma-3/degree-five": "proved",
-    "lemma-3/not-multilinear": "false-as-stated",
-    "lemma-3/four-view": "proved",
-    "lemma-4/upper-bound": "proved",
-    "lemma-4/generic-rank": "proved",
-    "lemma-4/point-line-line": "proved",
-    "lemma-4/lines-need-not-correspond": "proved",
-    "corollary-5/bounds": "proved",
-    "corollary-5/homography": "proved",
-    "corollary-6/points-to-line": "proved",
-    "corollary-6/lines-to-point": "proved",
-    "theorem-1/case-51-upper": "proved",
-    "theorem-1/case-51-lower": "proved",
-    "theorem-1/case-52-upper": "proved",
-    "theorem-1/bounds-attained": "proved",
-    "theorem-1/sweep": "verified",
-    "theorem-1/no-quadrilinear": "open",
-    "corollary-7/bounds": "proved",
-    "corollary-7/all-constraints": "open",
-    "corollary-7/multi-quadratic": "false-as-stated",
-    "corollary-7/coplanar-rank": "verified",
-    "remark-1/same-bounds": "proved",
-    "remark-1/projective": "proved",
-    "remark-1/incidence-preserving": "open",
-    "remark-2/occlusion": "proved",
-    "remark-2/lines-for-point": "proved",
-    "remark-2/mismatch": "holds-generically",
-    "section-5.1/generic": "verified",
-    "section-5.1/rank-zero-points": "proved",
-    "section-5.1/rank-zero-lines": "proved",
-    "section-5.1/eq55": "verified",
-    "section-5.1/m-pl-unique-line": "false-as-stated",
-    "section-5.2/never-zero": "proved",
-    "section-5.2/rank-one-iff": "false-as-stated",
-    "section-5.2/eq59": "verified",
-    "section-5.2/generic-rank-two": "proved",
-}
 CERTIFIED = ("proved", "holds-generically", "holds-set-theoretically", "holds-after-saturation")
 
 
