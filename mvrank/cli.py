@@ -3,6 +3,9 @@
 ``mvrank verify [--quick] [--only ID ...] [--json] [--report FILE.md] [--export-certificates DIR]`` is the main
 job: every claim of the paper with its status and evidence (`mvrank.proofs.verify`).
 
+``mvrank ideals QUESTION|all|list [--views M …] [--cameras KIND …] [--json]`` answers the ideal-theoretic questions
+with Singular (`mvrank.symbolic.questions`).
+
 ``mvrank check SCENE|DIR|FILE.jsonl... [--json] [--dps N | --float] [--workers W] [--out FILE]`` builds M
 (eq. 50) for each scene's pattern and streams its instance, Theorem 1's case, shape, rank, bounds and verdict with
 the evidence (`mvrank.checking`). Bad input prints one line ``FILE: FIELD: what was wrong`` (``FILE:LINE: …``
@@ -268,6 +271,10 @@ def parser() -> argparse.ArgumentParser:
     d.add_argument("--max-terms", type=int, default=20_000_000, metavar="N",
                    help="refuse requests whose estimated size exceeds N terms (default 2e7)")
     d.set_defaults(run=_cmd_derive)
+
+    from mvrank.symbolic import ideals_command  # light: argparse only; Singular is found when it runs
+
+    ideals_command.add_parser(sub)
 
     w = sub.add_parser("sweep", help="check a claim on many generated scenes",
                        description="Check a statement of the paper (theorem-1, lemma-1 … lemma-4, corollary-2, "

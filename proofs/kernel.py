@@ -17,6 +17,7 @@ A proof (`mvrank.proofs.claims.Claim.proof`) is a list of steps; a step is never
 - `Factorisation`: a structural fact computed when checked; with ``refutes=True`` its holding refutes a claim;
 - `Search`: a claim's concrete predicate on seeded exact instances (a counterexample, or none in N trials);
 - `Sweep`: `mvrank sweep`'s check over generator kinds (numeric evidence);
+- `IdealAnswer`: an ideal comparison computed by Singular for seeded exact cameras (`mvrank ideals`; evidence);
 - `Uses`: the status of another claim (resolved after every claim ran);
 - `AllViews`: M for m views is the stack of its row groups for m up to the bound, and the stated argument that
   extends the per-view facts to every m.
@@ -543,6 +544,51 @@ class Factorisation(Step):
         if self.refutes:
             return Outcome(True, detail, refutes=holds, data=data)
         return Outcome(holds, detail, data=data)
+
+
+@dataclass
+class IdealAnswer(Step):
+    """An ideal-theoretic question answered by Singular for exact cameras (`mvrank.symbolic.questions.ask`):
+    `accept(answer)` → (holds, detail, data). Exact, but for one seeded camera set, so numeric-style evidence
+    (``certificate=False``): it supports `verified`, or refutes (``refutes=True``: its holding is a counterexample).
+    Without Singular the step does not hold and says why (the claim stays `open`); it never guesses."""
+
+    text: str
+    question: str
+    views: int
+    accept: Callable[[Any], tuple[bool, str, dict[str, Any]]]
+    cameras: str = "generic"
+    seed: int = 0
+    refutes: bool = False
+    kind: str = "ideal"
+    certificate: bool = False
+
+    def check(self) -> Outcome:
+        from mvrank.symbolic.questions import ask
+        from mvrank.symbolic.singular import find_singular
+
+        path, how = find_singular()
+        if path is None:
+            return Outcome(False, f"not computed: {how}", data={"not_computed": how})
+        answer = ask(self.question, self.views, self.cameras, self.seed)
+        holds, detail, data = self.accept(answer)
+        data = {"question": self.question, "views": self.views, "cameras": self.cameras, "seed": self.seed, **data}
+        detail = f"{self.question} (m = {self.views}, {self.cameras} cameras, seed {self.seed}): {detail}"
+        if self.refutes:
+            return Outcome(True, detail, refutes=holds, data=data)
+        return Outcome(holds, detail, data=data)
+
+
+def verdict_is(role: str, *accepted: str) -> Callable[[Any], tuple[bool, str, dict[str, Any]]]:
+    """An `IdealAnswer.accept` that holds when comparison `role`'s verdict starts with one of `accepted`."""
+
+    def accept(answer: Any) -> tuple[bool, str, dict[str, Any]]:
+        c = answer.comparison(role)
+        verdict = c.verdict
+        return (any(verdict.startswith(a) for a in accepted), f"{role}: {verdict}",
+                {"comparison": {"role": role, **c.as_json()}})
+
+    return accept
 
 
 # --- helpers used by the statement modules -------------------------------------------------------------------

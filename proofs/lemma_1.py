@@ -7,6 +7,8 @@ Main results, each a claim of `STATEMENT`:
   (corresponding or not), by the paper's reduction N_p → [[I, 0], [R, N'_p]] → D_p N'_p → M_p;
 - ``lemma-1/upper-bound``: rank(M_p) ≤ 1 for the images of one point (any point of P³), from the kernel vector
   u = [X; −λ] of N_p (eq. 12) and the rank identity, and directly from M_p [1, W]ᵀ = 0;
+- ``lemma-1/ideal``: the same reduction as ideals (Singular): equal after saturation by irrelevant ideals, without
+  the x_iᵀx_i of the proof;
 - ``lemma-1/generic-rank``: rank(M_p) = 1 and rank(N_p) = m + 3 for generic configurations.
 """
 
@@ -19,6 +21,7 @@ from mvrank.geometry import Camera, hat
 from mvrank.linalg import Matrix, Vector, dot, matvec
 from mvrank.matrix import Pattern, m_p, n_p
 from mvrank.proofs import configurations as cf
+from mvrank.proofs import ideal_steps
 from mvrank.proofs.claims import Claim, Size, Statement
 from mvrank.proofs.kernel import (
     AllViews,
@@ -240,5 +243,27 @@ def generic_rank() -> Claim:
             Uses("rank N_p ∈ {m + 2, m + 3}: upper bound", "lemma-1/upper-bound")])
 
 
+
+# --- lemma-1/ideal ------------------------------------------------------------------------------------------------
+
+
+def ideal() -> Claim:
+    return Claim(
+        "lemma-1/ideal", "the reduction N_p → M_p as ideals: equal after saturation by irrelevant ideals",
+        QUOTE,
+        "Ideal-theoretic reading of the rank identity for fixed generic cameras and free images: the ideal of the "
+        "minors expressing rank(N_p) ≤ m + 3 and the ideal of the 2×2 minors of M_p have the same saturation by "
+        "every view's irrelevant ideal; no saturation by the "
+        "quadrics x_iᵀx_i (l_iᵀl_i), which the proof's invertible blocks need over ℂ, is required.",
+        ("field ℚ (ideals in ℚ[images])", "fixed generic cameras (checked at seeded exact cameras, m = 3, 4)"),
+        evidence=lambda size: ideal_steps.asked(
+            size, "lemma-1", "I₂(M_p) vs I_{m+4}(N_p)", ("equal-after-saturation by ⟨x1⟩·…",),
+            "M_p's and N_p's minors: equal after saturation by every view's irrelevant ideal (Singular)"),
+        note="The paper's proof multiplies by blocks such as [x_i, x̂_i] that are invertible over ℝ because "
+             "x_iᵀx_i > 0 — false over ℂ, where isotropic vectors exist. As ideals the two rank conditions differ "
+             "before saturation (mvrank ideals lemma-1 shows the raw relation and a witness) and agree after "
+             "saturating by every view's irrelevant ideal: the quadrics are not needed.")
+
+
 STATEMENT = Statement("lemma-1", "Rank condition for point features", QUOTE,
-                      (rank_identity(), upper_bound(), generic_rank()), where="Section 3.1, eq. (17)")
+                      (rank_identity(), upper_bound(), generic_rank(), ideal()), where="Section 3.1, eq. (17)")

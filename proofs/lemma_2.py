@@ -9,6 +9,8 @@ Main results, each a claim of `STATEMENT`:
 - ``lemma-2/upper-bound``: rank(M_l) ≤ 1 for the coimages of one line (at infinity included), from the kernel
   [X_o, v] of N_l (eq. 14) and the rank identity, and directly from M_l K = 0 with
   K = [(l_1, 0), (X × l_1, W‖l_1‖²), (V × l_1, 0)] of rank 3 wherever l_1 ≠ 0;
+- ``lemma-2/ideal``: the same reduction as ideals (Singular): equal after saturation by irrelevant ideals, without
+  the x_iᵀx_i of the proof;
 - ``lemma-2/generic-rank``: rank(M_l) = 1 and rank(N_l) = 2 for generic configurations.
 
 The helpers `free_coimages`, `reduction_steps`, `config_matrices`, `kernel_matrix` and `all_views` are shared
@@ -24,6 +26,7 @@ from mvrank.geometry import Camera, hat
 from mvrank.linalg import Matrix, Vector, cross, dot, matvec, transpose
 from mvrank.matrix import Pattern, m_l, n_l
 from mvrank.proofs import configurations as cf
+from mvrank.proofs import ideal_steps
 from mvrank.proofs.claims import Claim, Size, Statement
 from mvrank.proofs.kernel import AllViews, BlockRank, Inverse, Kernel, Product, Ring, Step, Uses, Witness
 from mvrank.proofs.lemma_1 import reference
@@ -245,6 +248,28 @@ def generic_rank() -> Claim:
             Uses("rank N_l ∈ {1, 2}: upper bound", "lemma-2/upper-bound")])
 
 
+
+# --- lemma-2/ideal ------------------------------------------------------------------------------------------------
+
+
+def ideal() -> Claim:
+    return Claim(
+        "lemma-2/ideal", "the reduction N_l → M_l as ideals: equal after saturation by irrelevant ideals",
+        QUOTE,
+        "Ideal-theoretic reading of the rank identity for fixed generic cameras and free images: the ideal of the "
+        "minors expressing rank(N_l) ≤ 2 and the ideal of the 2×2 minors of M_l have the same saturation by "
+        "the irrelevant ideal ⟨l1⟩ of view 1; no saturation by the "
+        "quadrics x_iᵀx_i (l_iᵀl_i), which the proof's invertible blocks need over ℂ, is required.",
+        ("field ℚ (ideals in ℚ[images])", "fixed generic cameras (checked at seeded exact cameras, m = 3, 4)"),
+        evidence=lambda size: ideal_steps.asked(
+            size, "lines-minors", "I₂(M_l) vs I₃(N_l)", ("equal-after-saturation by ⟨l1⟩",),
+            "M_l's and N_l's minors: equal after saturation by the irrelevant ideal ⟨l1⟩ of view 1 (Singular)"),
+        note="The paper's proof multiplies by blocks such as [x_i, x̂_i] that are invertible over ℝ because "
+             "x_iᵀx_i > 0 — false over ℂ, where isotropic vectors exist. As ideals the two rank conditions differ "
+             "before saturation (mvrank ideals lines-minors shows the raw relation and a witness) and agree after "
+             "saturating by the irrelevant ideal ⟨l1⟩ of view 1: the quadrics are not needed.")
+
+
 STATEMENT = Statement("lemma-2", "Rank condition for line features", QUOTE,
-                      (rank_identity(), upper_bound(), generic_rank()), where="Section 3.2, eq. (24)")
+                      (rank_identity(), upper_bound(), generic_rank(), ideal()), where="Section 3.2, eq. (24)")
 

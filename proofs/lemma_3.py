@@ -33,6 +33,7 @@ from mvrank.geometry import hat
 from mvrank.linalg import Matrix, Vector, cross, dot, matmul, matvec, transpose
 from mvrank.matrix import Pattern, m_lp, n_p
 from mvrank.proofs import configurations as cf
+from mvrank.proofs import ideal_steps
 from mvrank.proofs.claims import Claim, Size, Statement
 from mvrank.proofs.kernel import (
     AllViews,
@@ -625,6 +626,10 @@ def not_multilinear() -> Claim:
         refute=lambda size: [Factorisation(
             "every nonzero 3×3 minor of (36) = σ·l_1c·x_it·F, F trilinear, det(R_i)·F = ±(HZ point–line–line with the "
             "point x_i in the reference view)", trilinear_factors, refutes=True)],
+        evidence=lambda size: ideal_steps.fact(
+            size, "inclusion", "minimal_generators_after_saturation/all_multilinear", True,
+            "the ideal of the 3×3 minors of M_lp, saturated by the irrelevant ideals, has multilinear minimal "
+            "generators (Singular)"),
         note="As polynomials the minors are indeed not multilinear (degree 2 in l_1 and in x_i, lemma-3/degree-five). "
              "But each factors as σ·l_1c·x_it·F (c the l̂_1 column not used, t the row of x̂_i not used, σ = ±1) with "
              "F trilinear in (l_1, x_i, x_j), and det(R_i)·F is ± Hartley–Zisserman's point–line–line incidence with "
