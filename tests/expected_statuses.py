@@ -1,16 +1,22 @@
 """The status `mvrank verify --quick` gives every claim (seed 0): one table for `tests/test_verify.py` and the
-statement groups' tests, so that a change of any status is deliberate and made in one place."""
+statement groups' tests, so that a change of any status is deliberate and made in one place.
+
+The claims whose evidence is computed by Singular (`IDEAL_CLAIMS`) are `open` ("not computed: Singular not found")
+on a machine without it: `expected()` gives the table for this machine."""
+
+from mvrank.symbolic.singular import find_singular
 
 EXPECTED = {
     "lemma-1/rank-identity": "proved",
     "lemma-1/upper-bound": "proved",
     "lemma-1/generic-rank": "proved",
+    "lemma-1/ideal": "verified",
     "comment-1/epipolar-normals": "proved",
     "comment-1/kernel-depth": "proved",
     "corollary-1/two-and-three-view": "holds-set-theoretically",
     "corollary-1/trilinear-implies-bilinear": "proved",
     "corollary-1/trilinear-form": "proved",
-    "corollary-1/generators": "open",
+    "corollary-1/generators": "verified",
     "corollary-1/generators-as-written": "false-as-stated",
     "corollary-1/quadrilinear": "holds-after-saturation",
     "corollary-2/rank-one-unique": "proved",
@@ -18,6 +24,7 @@ EXPECTED = {
     "lemma-2/rank-identity": "proved",
     "lemma-2/upper-bound": "proved",
     "lemma-2/generic-rank": "proved",
+    "lemma-2/ideal": "verified",
     "comment-2/direction": "proved",
     "comment-2/distance-scale": "proved",
     "comment-2/distance": "false-as-stated",
@@ -25,7 +32,7 @@ EXPECTED = {
     "corollary-3/trilinear-forms": "proved",
     "corollary-3/trilinear-not-sufficient": "proved",
     "corollary-3/no-two-view": "proved",
-    "corollary-3/only-constraints": "open",
+    "corollary-3/only-constraints": "verified",
     "comment-3/rotation-only": "proved",
     "comment-3/contained": "proved",
     "corollary-4/rank-one-unique": "proved",
@@ -50,9 +57,9 @@ EXPECTED = {
     "theorem-1/case-52-upper": "proved",
     "theorem-1/bounds-attained": "proved",
     "theorem-1/sweep": "verified",
-    "theorem-1/no-quadrilinear": "open",
+    "theorem-1/no-quadrilinear": "verified",
     "corollary-7/bounds": "proved",
-    "corollary-7/all-constraints": "open",
+    "corollary-7/all-constraints": "verified",
     "corollary-7/multi-quadratic": "false-as-stated",
     "corollary-7/coplanar-rank": "verified",
     "remark-1/same-bounds": "proved",
@@ -71,3 +78,22 @@ EXPECTED = {
     "section-5.2/eq59": "verified",
     "section-5.2/generic-rank-two": "proved",
 }
+
+# verified by Gröbner bases (mvrank.proofs.ideal_steps); without Singular they stay open
+IDEAL_CLAIMS = ("lemma-1/ideal", "corollary-1/generators", "lemma-2/ideal", "corollary-3/only-constraints",
+                "theorem-1/no-quadrilinear", "corollary-7/all-constraints")
+
+
+def expected() -> dict[str, str]:
+    """EXPECTED on this machine: the ideal claims are open where Singular is not found."""
+    if find_singular()[0] is not None:
+        return dict(EXPECTED)
+    return {**EXPECTED, **{c: "open" for c in IDEAL_CLAIMS}}
+
+
+def skip_without_singular(steps: list) -> None:
+    """Skip a test that checks these steps when one of them needs Singular and it is not found."""
+    import pytest
+
+    if any(s.kind == "ideal" for s in steps) and find_singular()[0] is None:
+        pytest.skip(f"Singular not found ({find_singular()[1]}): the ideal steps are not computed")

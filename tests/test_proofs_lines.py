@@ -9,6 +9,7 @@ a scale dropped): their proofs must fail and their searches must find a countere
 from __future__ import annotations
 
 import pytest
+from expected_statuses import IDEAL_CLAIMS, skip_without_singular
 
 from mvrank.proofs import comment_2, comment_3, corollary_3, corollary_4, corollary_6, lemma_1, lemma_2
 from mvrank.proofs.claims import Claim, Size
@@ -18,7 +19,7 @@ QUICK = Size(quick=True)
 MODULES = [lemma_2, comment_2, corollary_3, comment_3, corollary_4, corollary_6]
 CLAIMS = {c.id: c for mod in MODULES for c in mod.STATEMENT.claims}
 FALSE_AS_STATED = {"comment-2/distance"}
-OPEN = {"corollary-3/only-constraints"}
+OPEN: set[str] = set()  # corollary-3/only-constraints is decided by Gröbner bases now
 KNOWN = set(CLAIMS) | {c.id for c in lemma_1.STATEMENT.claims}
 
 
@@ -35,6 +36,7 @@ def test_claim_checks_as_expected(cid: str) -> None:
     claim = CLAIMS[cid]
     proof = run(claim.proof(QUICK)) if claim.proof else []
     refute = run(claim.refute(QUICK)) if claim.refute else []
+    skip_without_singular([s for part in (claim.proof, claim.refute, claim.evidence) if part for s in part(QUICK)])
     evidence = run(claim.evidence(QUICK)) if claim.evidence else []
     for step, out in proof:
         assert out.ok, f"{cid}: {step.text}: {out.detail}"
@@ -46,6 +48,8 @@ def test_claim_checks_as_expected(cid: str) -> None:
         assert not proof, "a false claim carries no proof (it would be an inconsistency)"
     if cid in OPEN:
         assert claim.open_reason and "ideal" in claim.open_reason and not proof
+    elif cid in IDEAL_CLAIMS:
+        assert evidence and all(step.kind == "ideal" for step, _ in evidence) and not proof
     else:
         assert proof or refute
     for target in uses(claim):

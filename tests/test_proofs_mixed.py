@@ -4,6 +4,7 @@ status it should get, and deliberately false variants built through the factorie
 from __future__ import annotations
 
 import pytest
+from expected_statuses import skip_without_singular
 
 from mvrank.proofs import corollary_5, corollary_7, lemma_3, lemma_4, section_5_2
 from mvrank.proofs.claims import Claim, Size
@@ -14,8 +15,8 @@ MODULES = (lemma_3, lemma_4, corollary_5, corollary_7, section_5_2)
 CLAIMS = [c for mod in MODULES for c in mod.STATEMENT.claims]
 
 FALSE_AS_STATED = {"lemma-3/not-multilinear", "corollary-7/multi-quadratic", "section-5.2/rank-one-iff"}
-OPEN = {"corollary-7/all-constraints"}
-VERIFIED = {"corollary-7/coplanar-rank", "section-5.2/eq59"}
+OPEN: set[str] = set()
+VERIFIED = {"corollary-7/coplanar-rank", "section-5.2/eq59", "corollary-7/all-constraints"}
 
 
 def outcomes(claim: Claim, part: str, size: Size = QUICK):
@@ -33,6 +34,7 @@ def test_ids_are_unique_and_extend_their_statement():
 
 @pytest.mark.parametrize("claim", CLAIMS, ids=lambda c: c.id)
 def test_claim_checks_behave(claim: Claim):
+    skip_without_singular([s for part in (claim.proof, claim.refute, claim.evidence) if part for s in part(QUICK)])
     proof = outcomes(claim, "proof")
     refute = outcomes(claim, "refute")
     evidence = outcomes(claim, "evidence")

@@ -9,7 +9,7 @@ a multiplier dropped): their proofs must fail and their searches or witnesses mu
 from __future__ import annotations
 
 import pytest
-from expected_statuses import EXPECTED
+from expected_statuses import IDEAL_CLAIMS, expected, skip_without_singular
 
 from mvrank.linalg import cross
 from mvrank.matrix import m_p
@@ -17,11 +17,13 @@ from mvrank.proofs import comment_1, corollary_1, corollary_2, lemma_1, verify
 from mvrank.proofs.claims import Claim, Size
 from mvrank.proofs.kernel import Outcome, Product, Step, column
 
+EXPECTED = expected()
+
 QUICK = Size(quick=True)
 MODULES = [comment_1, corollary_1, corollary_2]
 CLAIMS = {c.id: c for mod in MODULES for c in mod.STATEMENT.claims}
 FALSE_AS_STATED = {"corollary-1/generators-as-written"}
-OPEN = {"corollary-1/generators"}
+OPEN: set[str] = set()  # corollary-1/generators is decided by Gröbner bases now (IDEAL_CLAIMS)
 KNOWN = set(CLAIMS) | {c.id for c in lemma_1.STATEMENT.claims}
 STATUSES = {cid: status for cid, status in EXPECTED.items() if cid.split("/")[0] in {m.STATEMENT.id for m in MODULES}}
 
@@ -37,6 +39,7 @@ def uses(claim: Claim, size: Size = QUICK) -> list[str]:
 @pytest.mark.parametrize("cid", sorted(CLAIMS))
 def test_claim_checks_as_expected(cid: str) -> None:
     claim = CLAIMS[cid]
+    skip_without_singular([s for part in (claim.proof, claim.refute, claim.evidence) if part for s in part(QUICK)])
     proof = run(claim.proof(QUICK)) if claim.proof else []
     refute = run(claim.refute(QUICK)) if claim.refute else []
     evidence = run(claim.evidence(QUICK)) if claim.evidence else []
@@ -47,7 +50,9 @@ def test_claim_checks_as_expected(cid: str) -> None:
     if cid in FALSE_AS_STATED:
         assert not proof, "a false claim carries no proof (it would be an inconsistency)"
     if cid in OPEN:
-        assert claim.open_reason and "ideal" in claim.open_reason and not (proof or refute or evidence)
+        assert claim.open_reason and not (proof or refute or evidence)
+    elif cid in IDEAL_CLAIMS:
+        assert evidence and all(step.kind == "ideal" for step, _ in evidence) and not proof
     else:
         assert proof or refute
     for target in uses(claim):

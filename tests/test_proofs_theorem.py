@@ -7,11 +7,13 @@ here), and deliberately false variants built through the factories fail their pr
 from __future__ import annotations
 
 import pytest
-from expected_statuses import EXPECTED as ALL_EXPECTED
+from expected_statuses import IDEAL_CLAIMS, expected
 
 from mvrank.proofs import remark_1, remark_2, section_5_1, theorem_1, verify
 from mvrank.proofs.claims import Claim, Size
 from mvrank.proofs.kernel import Outcome, Step, Uses
+
+ALL_EXPECTED = expected()
 
 QUICK = Size(quick=True)
 MODULES = (theorem_1, remark_1, remark_2, section_5_1)
@@ -45,7 +47,7 @@ def test_claim_status(claim: Claim, decided: dict[str, str]) -> None:
         for step, o in zip([s for s in claim.proof(QUICK) if not isinstance(s, Uses)],
                            outcomes(claim.proof(QUICK)), strict=True):
             assert o.ok, f"{claim.id}: {step.text}: {o.detail}"
-    if EXPECTED[claim.id] == "open":
+    if EXPECTED[claim.id] == "open" and claim.id not in IDEAL_CLAIMS:
         assert claim.open_reason and claim.proof is None and claim.refute is None and claim.evidence is None
 
 

@@ -13,11 +13,15 @@ import subprocess
 import sys
 
 import pytest
-from expected_statuses import EXPECTED
+from expected_statuses import IDEAL_CLAIMS, expected
 
 from mvrank.cli import main
 from mvrank.proofs import certificates, registry, verify
 from mvrank.proofs.claims import STATUSES, Size
+from mvrank.proofs.kernel import IdealAnswer, verdict_is
+from mvrank.symbolic.singular import find_singular
+
+EXPECTED = expected()
 
 DESIGN_IDS = ["lemma-1", "lemma-2", "lemma-3", "lemma-4", *(f"corollary-{i}" for i in range(1, 8)), "theorem-1",
               "comment-1", "comment-2", "comment-3", "remark-1", "remark-2", "section-5.1", "section-5.2"]
@@ -106,10 +110,36 @@ def test_false_as_stated_claims_carry_an_exact_counterexample(quick):
     assert "section-5.2/rank-one-iff" in ids
 
 
-def test_ideal_theoretic_claims_stay_open_with_the_reason(quick):
+def test_ideal_claims_carry_singulars_verdicts(quick):
+    if find_singular()[0] is None:
+        pytest.skip("Singular not found: the ideal claims are open (test_ideal_claims_open_without_singular)")
     by_id = {r.claim.id: r for r in quick}
-    gen = by_id["corollary-1/generators"]
-    assert gen.status == "open" and "Gröbner" in gen.reason
+    for cid in IDEAL_CLAIMS:
+        ideal = [s for s in by_id[cid].steps if s.kind == "ideal"]
+        assert ideal and all(s.ok for s in ideal), cid
+        for s in ideal:
+            assert s.data["comparison"]["verdict"] and s.data["cameras"] == "generic", cid
+
+
+def test_ideal_claims_open_without_singular(monkeypatch, tmp_path):
+    monkeypatch.setenv("MVRANK_SINGULAR", str(tmp_path / "no-such-singular"))
+    results = verify.run(["corollary-1/generators", "lemma-2/ideal"], True, 0, 1, None)
+    by_id = {r.claim.id: r for r in results}
+    for cid in ("corollary-1/generators", "lemma-2/ideal"):
+        assert by_id[cid].status == "open", cid
+        assert "not computed" in by_id[cid].reason and "MVRANK_SINGULAR" in by_id[cid].reason, by_id[cid].reason
+
+
+def test_an_ideal_step_that_expects_the_wrong_verdict_fails():
+    if find_singular()[0] is None:
+        pytest.skip("Singular not found")
+    role = "2-focals (bilinear) vs J"  # strictly contained for m = 3 (points on the trifocal plane)
+    wrong = IdealAnswer("bilinear generate J", "points-bilinear", 3, verdict_is(role, "equal"))
+    assert not wrong.check().ok
+    refuting = IdealAnswer("bilinear generate J", "points-bilinear", 3, verdict_is(role, "strictly-contained"),
+                           refutes=True)
+    o = refuting.check()
+    assert o.ok and o.refutes and o.data["comparison"]["raw"]["witness_right_not_in_left"]
 
 
 def test_no_check_failed_to_run(quick):
