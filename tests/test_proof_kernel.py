@@ -179,6 +179,8 @@ def _outcomes(claim: Claim, part: str):
 
 def test_lemma_1_true_claims_check_and_find_no_counterexample():
     for claim in lemma_1.STATEMENT.claims:
+        if claim.proof is None:  # lemma-1/ideal: Singular's evidence (tests/test_verify.py)
+            continue
         assert all(o.ok for o in _outcomes(claim, "proof")), claim.id
         if claim.refute:
             assert not any(o.refutes for o in _outcomes(claim, "refute")), claim.id

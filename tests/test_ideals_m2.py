@@ -1,0 +1,217 @@
+"""Macaulay2 as a second opinion on the Singular ideal comparisons (`mvrank.symbolic.macaulay2`), and witness checks.
+
+For each question of `mvrank.symbolic.questions.QUESTIONS` (m = 3 and m = 4, generic cameras; m = 4 collinear and
+coplanar cameras for points-minors, points-bilinear and lines-minors), every comparison's raw relation and its
+relation after each saturation are recomputed in Macaulay2 from the raw generators and must equal Singular's.
+
+Witnesses, without a CAS: where a points question finds its ideal strictly inside the multiview ideal J, the
+witness (a generator of J outside the left ideal) must vanish at the exact images Π_i X of random rational points
+and must not be the zero polynomial; Macaulay2 must agree that it is not in the left ideal.
+
+Time: Singular's answers and Macaulay2's scripts run two at a time (threads driving subprocesses, one job per
+question); every comparison of every question runs, about 2 minutes on a shared 2-core machine (the m = 4
+``quadrilinear`` saturations take Macaulay2 about 29 s). ``MVRANK_FAST_IDEALS=1`` leaves out the four slowest m = 4
+cases (``inclusion``, ``quadrilinear``, ``lemma-1``, ``lines-paper``) for quick local runs; CI runs them all.
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import time
+from concurrent.futures import Future, ThreadPoolExecutor
+from fractions import Fraction
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from mvrank.symbolic import multiview as mv
+from mvrank.symbolic.ideals import Comparison, Ideal, Relation, Saturation
+from mvrank.symbolic.macaulay2 import m2_comparison_script, m2_path, parse_m2_output, run_m2_comparison
+from mvrank.symbolic.questions import QUESTIONS, Answer, ask
+from mvrank.symbolic.singular import find_singular
+
+if m2_path() is None:
+    pytest.skip("Macaulay2 (M2) not found (apt-get install -y macaulay2)", allow_module_level=True)
+if find_singular()[0] is None:
+    pytest.skip(find_singular()[1], allow_module_level=True)
+
+SLOW = os.environ.get("MVRANK_FAST_IDEALS", "") in ("", "0")
+SLOW_CASES = {(4, "generic", n) for n in ("inclusion", "quadrilinear", "lemma-1", "lines-paper")}
+LEFT_OUT: set[tuple[int, str, str, str]] = set()  # comparisons not recomputed (none)
+DEGENERATE = ("points-minors", "points-bilinear", "lines-minors")
+WITNESS_QUESTIONS = ("points-minors", "points-paper", "points-bilinear")
+M2_TIMEOUT = 120
+
+Case = tuple[int, str, str]
+CASES: list[Case] = (
+    [(m, "generic", n) for m in (3, 4) for n, q in QUESTIONS.items() if q.min_views <= m]
+    + [(4, kind, n) for kind in ("collinear", "coplanar") for n in DEGENERATE])
+
+
+def _param(case: Case) -> Any:
+    marks = [pytest.mark.skipif(not SLOW, reason="slow (≈ 5–40 s), left out by MVRANK_FAST_IDEALS=1")] \
+        if case in SLOW_CASES else []
+    return pytest.param(case, id="-".join(map(str, case)), marks=marks)
+
+
+def _witness_case(name: str, role: str, cmp: Comparison) -> bool:
+    return name in WITNESS_QUESTIONS and role.endswith("vs J") and cmp.raw.relation == "strictly-contained"
+
+
+def _job(case: Case) -> dict[str, Any]:
+    """Singular's answer to one question, then Macaulay2's relations for each of its comparisons."""
+    m, kind, name = case
+    start = time.perf_counter()
+    ans = ask(name, m, kind)
+    out: dict[str, Any] = {"answer": ans, "singular_seconds": time.perf_counter() - start, "m2": {}}
+    for role, cmp in ans.comparisons:
+        if (*case, role) in LEFT_OUT:
+            continue
+        members = [cmp.raw.b_not_in_a] if _witness_case(name, role, cmp) and cmp.raw.b_not_in_a else []
+        t = time.perf_counter()
+        res = run_m2_comparison(cmp, cmp.saturation_objects, timeout=M2_TIMEOUT, members=members)
+        out["m2"][role] = {**res, "seconds": time.perf_counter() - t}
+    return out
+
+
+@pytest.fixture(scope="module")
+def jobs(request: pytest.FixtureRequest):
+    """Futures of `_job` for the selected cases, submitted in test order and run two at a time."""
+    here = Path(__file__).resolve()
+    wanted: list[Case] = []
+    for item in request.session.items:
+        spec = getattr(item, "callspec", None)
+        if spec is None or Path(str(item.path)).resolve() != here or "case" not in spec.params:
+            continue
+        case = spec.params["case"]
+        if case not in wanted and (SLOW or case not in SLOW_CASES):
+            wanted.append(case)
+    pool = ThreadPoolExecutor(max_workers=2)
+    futures: dict[Case, Future] = {c: pool.submit(_job, c) for c in wanted}
+    yield futures
+    for f in futures.values():
+        f.cancel()
+    pool.shutdown(wait=True)
+
+
+def _result(jobs: dict[Case, Future], case: Case) -> dict[str, Any]:
+    if case not in jobs:
+        pytest.skip("case not selected")
+    return jobs[case].result()
+
+
+# --- Macaulay2 against Singular ---------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("case", [_param(c) for c in CASES])
+def test_macaulay2_agrees_with_singular(jobs, case: Case) -> None:
+    res = _result(jobs, case)
+    ans: Answer = res["answer"]
+    compared = 0
+    for role, cmp in ans.comparisons:
+        if (*case, role) in LEFT_OUT:
+            continue
+        assert len(cmp.saturation_objects) == len(cmp.saturated)
+        assert [s.label for s in cmp.saturation_objects] == [label for label, _ in cmp.saturated]
+        m2 = res["m2"][role]
+        singular = {"raw": cmp.raw.relation, "saturated": [rel.relation for _, rel in cmp.saturated]}
+        assert {"raw": m2["raw"], "saturated": m2["saturated"]} == singular, \
+            f"{case} {role!r}: Macaulay2 and Singular disagree (saturations: {[s for s, _ in cmp.saturated]})"
+        compared += 1
+    assert compared or not ans.comparisons
+
+
+# --- witnesses, checked without a CAS --------------------------------------------------------------------------
+
+
+def _fraction(q: Any) -> Fraction:
+    return Fraction(int(q.p), int(q.q)) if hasattr(q, "p") else Fraction(q)
+
+
+def _evaluate(terms: dict, values: list[Fraction]) -> Fraction:
+    total = Fraction(0)
+    for exps, c in terms.items():
+        term = Fraction(c)
+        for v, e in zip(values, exps, strict=True):
+            if e:
+                term *= v ** e
+        total += term
+    return total
+
+
+def _image_point(ring: tuple[str, ...], cams: list, X: list[Fraction]) -> list[Fraction]:
+    """The values of x{i}_c = (Π_i X)_c, in the order of `ring`."""
+    images = {}
+    for i, cam in enumerate(cams, start=1):
+        for c, row in enumerate(cam.P, start=1):
+            images[f"x{i}_{c}"] = sum((_fraction(a) * x for a, x in zip(row, X, strict=True)), Fraction(0))
+    return [images[n] for n in ring]
+
+
+def _random_rational(rng: random.Random) -> Fraction:
+    return Fraction(rng.randint(-9, 9), rng.randint(1, 5))
+
+
+WITNESS_CASES = [c for c in CASES if c[2] in WITNESS_QUESTIONS]
+
+
+@pytest.mark.parametrize("case", [_param(c) for c in WITNESS_CASES])
+def test_witness_vanishes_on_the_images(jobs, case: Case) -> None:
+    res = _result(jobs, case)
+    m, kind, name = case
+    cams = mv.cameras(kind, m, 0)  # the cameras `ask` used (seed 0)
+    rng = random.Random(f"test_ideals_m2:{case}")
+    checked = 0
+    for role, cmp in res["answer"].comparisons:
+        if not _witness_case(name, role, cmp):
+            continue
+        w = cmp.raw.b_not_in_a
+        assert w and any(c != 0 for c in w.values()), f"{case} {role!r}: no nonzero witness"
+        ring = cmp.left.ring
+        assert set(ring) == set(mv.image_names([mv.P] * m))
+        for _ in range(6):  # exact images of random rational points (finite and at infinity)
+            X = [_random_rational(rng) for _ in range(3)] + [Fraction(rng.choice([0, 1, 1, 1]))]
+            assert _evaluate(w, _image_point(ring, cams, X)) == 0, f"{case} {role!r}: witness ≠ 0 at Π X, X = {X}"
+        # not identically zero: nonzero somewhere in (Q³)^m (a random point, almost surely off the variety)
+        assert any(_evaluate(w, [_random_rational(rng) for _ in ring]) != 0 for _ in range(10))
+        assert res["m2"][role]["members"] == [False], f"{case} {role!r}: Macaulay2 puts the witness in the left ideal"
+        checked += 1
+    assert checked, f"{case}: no strictly-contained comparison against J to check"
+
+
+# --- the bridge itself, on a tiny example --------------------------------------------------------------------------
+
+
+def _tiny() -> tuple[Comparison, list[Saturation]]:
+    ring = ("x", "y", "z_1")
+    x, y, z = ((1, 0, 0),), ((0, 1, 0),), ((0, 0, 1),)
+    one = Fraction(1)
+    left = Ideal(ring, ({x[0]: one},), "⟨x⟩")
+    right = Ideal(ring, ({x[0]: one}, {y[0]: one}), "⟨x, y⟩")
+    sats = [Saturation("⟨y⟩", (Ideal(ring, ({y[0]: one},), "⟨y⟩"),)),
+            Saturation("⟨z⟩ then ⟨y⟩", (Ideal(ring, ({z[0]: one},), "⟨z⟩"), Ideal(ring, ({y[0]: one},), "⟨y⟩"))),
+            Saturation("⟨x⟩", (Ideal(ring, ({x[0]: one},), "⟨x⟩"),))]
+    return Comparison(left, right, Relation("strictly-contained")), sats
+
+
+def test_tiny_comparison() -> None:
+    cmp, sats = _tiny()
+    script = m2_comparison_script(cmp, sats)
+    assert "mvR = QQ[x, y, zu1];" in script
+    # ⟨x⟩ ⊊ ⟨x, y⟩; saturating by ⟨y⟩ makes the right side the unit ideal; by ⟨x⟩ both become the unit ideal
+    out = run_m2_comparison(cmp, sats, timeout=M2_TIMEOUT, members=[{(0, 1, 0): Fraction(1)}, {(2, 1, 0): Fraction(3)}])
+    assert out == {"raw": "strictly-contained", "saturated": ["strictly-contained", "strictly-contained", "equal"],
+                   "members": [False, True]}
+
+
+def test_output_that_is_incomplete_or_wrong_raises() -> None:
+    with pytest.raises(RuntimeError, match="lacks @@sat 1"):
+        parse_m2_output("@@raw equal\n@@sat 0 equal\n@@done\n", 2)
+    with pytest.raises(RuntimeError, match="unknown relations"):
+        parse_m2_output("@@raw same\n@@done\n", 0)
+    cmp, _ = _tiny()
+    bad = Comparison(cmp.left, Ideal(("a",), ({(1,): Fraction(1)},), "⟨a⟩"), cmp.raw)
+    with pytest.raises(ValueError, match="another ring"):
+        m2_comparison_script(bad, [])
