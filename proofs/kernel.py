@@ -548,9 +548,10 @@ class Factorisation(Step):
 
 @dataclass
 class IdealAnswer(Step):
-    """An ideal-theoretic question answered by Singular for exact cameras (`mvrank.symbolic.questions.ask`):
-    `accept(answer)` → (holds, detail, data). Exact, but for one seeded camera set, so numeric-style evidence
-    (``certificate=False``): it supports `verified`, or refutes (``refutes=True``: its holding is a counterexample).
+    """An ideal-theoretic question answered by Singular (`mvrank.symbolic.questions.ask`): `accept(answer)` →
+    (holds, detail, data). For one seeded exact camera set it is evidence (``certificate=False``): it supports
+    `verified`, or refutes (``refutes=True``: its holding is a counterexample). With ``cameras="symbolic"`` the
+    computation is over QQ(R, T) and holds for generic cameras: then it may be a proof step (``certificate=True``).
     Without Singular the step does not hold and says why (the claim stays `open`); it never guesses."""
 
     text: str

@@ -28,7 +28,19 @@ from mvrank.matrix import Pattern, m_l, n_l
 from mvrank.proofs import configurations as cf
 from mvrank.proofs import ideal_steps
 from mvrank.proofs.claims import Claim, Size, Statement
-from mvrank.proofs.kernel import AllViews, BlockRank, Inverse, Kernel, Product, Ring, Step, Uses, Witness
+from mvrank.proofs.kernel import (
+    AllViews,
+    BlockRank,
+    IdealAnswer,
+    Inverse,
+    Kernel,
+    Product,
+    Ring,
+    Step,
+    Uses,
+    Witness,
+    verdict_is,
+)
 from mvrank.proofs.lemma_1 import reference
 from mvrank.proofs.searches import rank_search
 from mvrank.symbolic.symbols import symbol_names
@@ -259,8 +271,15 @@ def ideal() -> Claim:
         "Ideal-theoretic reading of the rank identity for fixed generic cameras and free images: the ideal of the "
         "minors expressing rank(N_l) ≤ 2 and the ideal of the 2×2 minors of M_l have the same saturation by "
         "the irrelevant ideal ⟨l1⟩ of view 1; no saturation by the "
-        "quadrics x_iᵀx_i (l_iᵀl_i), which the proof's invertible blocks need over ℂ, is required.",
-        ("field ℚ (ideals in ℚ[images])", "fixed generic cameras (checked at seeded exact cameras, m = 3, 4)"),
+        "quadrics x_iᵀx_i (l_iᵀl_i), which the proof's invertible blocks need over ℂ, is required. Proved for "
+        "m = 3 over ℚ(R, T) (symbolic cameras); m = 4 and rotations checked at seeded exact cameras.",
+        ("field ℚ (ideals in ℚ[images])", "m = 3: generic [R_i, T_i], R_i ∈ GL(3) (a Gröbner computation over "
+         "ℚ(R, T)); rotations and m = 4: seeded exact Cayley cameras"),
+        sense="holds-after-saturation",
+        proof=lambda size: [IdealAnswer(
+            "over ℚ(R, T): I₂(M_l) : ⟨l1⟩^∞ = I₃(N_l) : ⟨l1⟩^∞ (m = 3, Singular)", "lines-minors", 3,
+            verdict_is("I₂(M_l) vs I₃(N_l)", "equal-after-saturation by ⟨l1⟩"), cameras="symbolic",
+            certificate=True)],
         evidence=lambda size: ideal_steps.asked(
             size, "lines-minors", "I₂(M_l) vs I₃(N_l)", ("equal-after-saturation by ⟨l1⟩",),
             "M_l's and N_l's minors: equal after saturation by the irrelevant ideal ⟨l1⟩ of view 1 (Singular)"),

@@ -35,6 +35,7 @@ class Ideal:
     ring: tuple[str, ...]
     gens: tuple[Terms, ...]
     label: str = ""
+    params: tuple[str, ...] = ()  # names of `ring` that are parameters of the coefficient field (QQ(params))
 
     def __post_init__(self) -> None:
         n = len(self.ring)
@@ -74,28 +75,35 @@ class Ideal:
         return ctx, [ctx.from_dict({e: flint.fmpq(c.numerator, c.denominator) for e, c in g.items()})
                      for g in self.gens]
 
+    def with_params(self, params: Sequence[str]) -> Ideal:
+        """The same generators with `params` as parameters of the coefficient field (QQ(params)[the rest])."""
+        return Ideal(self.ring, self.gens, self.label, tuple(params))
+
     def relabel(self, label: str) -> Ideal:
-        return Ideal(self.ring, self.gens, label)
+        return Ideal(self.ring, self.gens, label, self.params)
 
     def __add__(self, other: Ideal) -> Ideal:
         _same_ring(self, other)
-        return Ideal(self.ring, self.gens + other.gens, f"{self.label} + {other.label}")
+        return Ideal(self.ring, self.gens + other.gens, f"{self.label} + {other.label}", self.params)
 
     def text(self, g: Terms) -> str:
         return cas_polynomial(g, self.ring)
 
 
 def _same_ring(*ideals: Ideal) -> tuple[str, ...]:
-    ring = ideals[0].ring
+    ring, params = ideals[0].ring, ideals[0].params
     for I in ideals[1:]:
-        if I.ring != ring:
+        if I.ring != ring or I.params != params:
             raise ValueError(f"ideals {ideals[0].label!r} and {I.label!r} live in different rings")
     return ring
 
 
-def _script(*ideals: Ideal, names: Sequence[str] = (), order: str = "dp") -> Script:
+def _script(*ideals: Ideal, names: Sequence[str] = (), order: str = "dp", answers_polynomials: bool = True) -> Script:
     ring = _same_ring(*ideals)
-    s = Script(ring, order)
+    if answers_polynomials and ideals[0].params:
+        raise ValueError("this operation returns polynomials, which are read back over QQ only: with parameters "
+                         f"{', '.join(ideals[0].params[:4])}… use compare, contains, is_subset, equal or invariants")
+    s = Script(ring, order, ideals[0].params)
     for name, I in zip(names, ideals, strict=True):
         s.ideal(name, I.gens)
     return s
@@ -117,7 +125,7 @@ def groebner(I: Ideal, order: str = "dp", timeout: float = 600.0) -> Ideal:
 
 def is_groebner_basis(I: Ideal, order: str = "dp", timeout: float = 600.0) -> bool:
     """Do the given generators of I form a Gröbner basis in `order` (their leading terms generate LT(I))?"""
-    s = _script(I, names=("I",), order=order)
+    s = _script(I, names=("I",), answers_polynomials=False, order=order)
     s.add("ideal L = std(lead(I));")
     s.emit_int("gb", "size(reduce(lead(std(I)), L)) == 0")
     return s.run(timeout).flag("gb")
@@ -167,7 +175,7 @@ def quotient(I: Ideal, J: Ideal, timeout: float = 600.0) -> Ideal:
 
 def contains(I: Ideal, f: Terms, timeout: float = 600.0) -> bool:
     """f ∈ I (normal form with respect to a Gröbner basis of I is zero)."""
-    s = _script(I, names=("I",))
+    s = _script(I, names=("I",), answers_polynomials=False)
     s.poly("f", f)
     s.emit_int("in", "reduce(f, std(I)) == 0")
     return s.run(timeout).flag("in")
@@ -175,13 +183,13 @@ def contains(I: Ideal, f: Terms, timeout: float = 600.0) -> bool:
 
 def is_subset(I: Ideal, J: Ideal, timeout: float = 600.0) -> bool:
     """I ⊆ J."""
-    s = _script(I, J, names=("I", "J"))
+    s = _script(I, J, names=("I", "J"), answers_polynomials=False)
     s.emit_int("sub", "size(reduce(I, std(J))) == 0")
     return s.run(timeout).flag("sub")
 
 
 def equal(I: Ideal, J: Ideal, timeout: float = 600.0) -> bool:
-    s = _script(I, J, names=("I", "J"))
+    s = _script(I, J, names=("I", "J"), answers_polynomials=False)
     s.add("ideal sI = std(I); ideal sJ = std(J);")
     s.emit_int("eq", "(size(reduce(I, sJ)) == 0) && (size(reduce(J, sI)) == 0)")
     return s.run(timeout).flag("eq")
@@ -197,7 +205,7 @@ class Invariants:
 
 
 def invariants(I: Ideal, timeout: float = 600.0) -> Invariants:
-    s = _script(I, names=("I",))
+    s = _script(I, names=("I",), answers_polynomials=False)
     s.add("ideal G = std(I);")
     s.emit_int("dim", "dim(G)")
     s.emit_int("mult", "mult(G)")
@@ -323,17 +331,25 @@ class Comparison:
         return out
 
 
-def _relation_lines(s: Script, a: str, b: str, tag: str) -> None:
-    """Emit, for ideals `a` and `b` (already Gröbner bases named sA, sB), which generators lie outside the other."""
+def _relation_lines(s: Script, a: str, b: str, tag: str, dump: bool) -> None:
+    """Emit whether `a` ⊆ `b` and `b` ⊆ `a`, and which generators of each the other lacks: as positions
+    (``@@idx``, for the raw ideals, whose generators the Python side holds) or, with `dump`, as polynomials (the
+    saturated ideals' Gröbner bases; not with parameters)."""
     s.add(f"ideal {tag}_ab = reduce({b}, std({a}));", f"ideal {tag}_ba = reduce({a}, std({b}));")
     s.emit_int(f"{tag}_ab", f"size({tag}_ab) == 0")  # b ⊆ a
     s.emit_int(f"{tag}_ba", f"size({tag}_ba) == 0")  # a ⊆ b
     # the generators themselves (not their normal forms) that fall outside, for the witness
     for src, nf, out in ((b, f"{tag}_ab", f"{tag}_wb"), (a, f"{tag}_ba", f"{tag}_wa")):
-        s.add(f"ideal {out}; int {out}_k;",
-              f"for ({out}_k = 1; {out}_k <= ncols({src}); {out}_k++) {{ if ({nf}[{out}_k] != 0) "
-              f"{{ {out} = {out} + {src}[{out}_k]; }} }}")
-        s.emit_ideal(out, out)
+        if dump:
+            s.add(f"ideal {out}; int {out}_k;",
+                  f"for ({out}_k = 1; {out}_k <= ncols({src}); {out}_k++) {{ if ({nf}[{out}_k] != 0) "
+                  f"{{ {out} = {out} + {src}[{out}_k]; }} }}")
+            s.emit_ideal(out, out)
+        else:
+            s.add(f'string {out} = ""; int {out}_k;',
+                  f"for ({out}_k = 1; {out}_k <= ncols({src}); {out}_k++) {{ if ({nf}[{out}_k] != 0) "
+                  f'{{ {out} = {out} + string({out}_k) + ","; }} }}',
+                  f'print("@@idx {out} " + {out});')
 
 
 def _simplest(gens: list[Terms]) -> Terms | None:
@@ -343,9 +359,16 @@ def _simplest(gens: list[Terms]) -> Terms | None:
     return min(nonzero, key=lambda g: (max(sum(e) for e in g), len(g), sorted(g)))
 
 
-def _relation(out: Any, tag: str) -> Relation:
+def _relation(out: Any, tag: str, a: Ideal | None = None, b: Ideal | None = None) -> Relation:
+    """The relation read back; with `a`, `b` the witnesses are their generators at the printed positions."""
     b_in_a, a_in_b = out.flag(f"{tag}_ab"), out.flag(f"{tag}_ba")
-    wb, wa = _simplest(out.ideal(f"{tag}_wb")), _simplest(out.ideal(f"{tag}_wa"))
+    if a is not None and b is not None:
+        wb = _simplest([b.gens[k] for k in out.indices.get(f"{tag}_wb", [])])
+        wa = _simplest([a.gens[k] for k in out.indices.get(f"{tag}_wa", [])])
+    elif f"{tag}_wb" in out.ideals:
+        wb, wa = _simplest(out.ideal(f"{tag}_wb")), _simplest(out.ideal(f"{tag}_wa"))
+    else:  # with parameters: no witness polynomials for saturated ideals
+        wb = wa = None
     if a_in_b and b_in_a:
         return Relation("equal")
     if a_in_b:
@@ -364,14 +387,15 @@ def compare(a: Ideal, b: Ideal, saturations: Sequence[Saturation] = (), zero_set
     membership of each one's generators in the other, by Rabinowitsch's trick).
     """
     _same_ring(a, b, *(S for sat in saturations for S in sat.by))
-    s = _script(a, b, names=("A", "B"))
+    s = _script(a, b, names=("A", "B"), answers_polynomials=False)
     if with_invariants:
         for name in ("A", "B"):
             s.add(f"ideal g{name} = std({name});")
             s.emit_int(f"{name}_dim", f"dim(g{name})")
             s.emit_int(f"{name}_mult", f"mult(g{name})")
             s.emit_int(f"{name}_size", f"size(g{name})")
-    _relation_lines(s, "A", "B", "raw")
+    parametric = bool(a.params)
+    _relation_lines(s, "A", "B", "raw", dump=False)
     for k, sat in enumerate(saturations):
         for j, S in enumerate(sat.by):
             s.ideal(f"S{k}_{j}", S.gens)
@@ -379,21 +403,24 @@ def compare(a: Ideal, b: Ideal, saturations: Sequence[Saturation] = (), zero_set
         for j in range(len(sat.by)):
             s.add(f"A{k} = mvsat(A{k}, S{k}_{j}); B{k} = mvsat(B{k}, S{k}_{j});")
         s.add(f"A{k} = std(A{k}); B{k} = std(B{k});")
-        _relation_lines(s, f"A{k}", f"B{k}", f"s{k}")
+        _relation_lines(s, f"A{k}", f"B{k}", f"s{k}", dump=not parametric)
     if zero_sets:
         last_a, last_b = (f"A{len(saturations) - 1}", f"B{len(saturations) - 1}") if saturations else ("A", "B")
-        names = ", ".join(a.ring)
-        s.add(f"ring rz = 0, ({names}, mvz), dp;", f"ideal ZA = imap(r, {last_a}); ideal ZB = imap(r, {last_b});",
+        names = ", ".join(n for n in a.ring if n not in a.params)
+        field = f"(0, {', '.join(a.params)})" if parametric else "0"
+        s.add(f"ring rz = {field}, ({names}, mvz), dp;",
+              f"ideal ZA = imap(r, {last_a}); ideal ZB = imap(r, {last_b});",
               "int zk; int zok = 1; poly zw = 0; ideal zt;",
               "for (zk = 1; zk <= ncols(ZB) && zok; zk++) { zt = std(ZA + ideal(1 - mvz*ZB[zk])); "
               "if (zt[1] != 1) { zok = 0; zw = ZB[zk]; } }",
               "for (zk = 1; zk <= ncols(ZA) && zok; zk++) { zt = std(ZB + ideal(1 - mvz*ZA[zk])); "
               "if (zt[1] != 1) { zok = 0; zw = ZA[zk]; } }")
         s.emit_int("zero_sets", "zok")
-        s.add("setring r;", "poly zw0 = imap(rz, zw);")
-        s.emit_ideal("zero_witness", "ideal(zw0)")
+        if not parametric:
+            s.add("setring r;", "poly zw0 = imap(rz, zw);")
+            s.emit_ideal("zero_witness", "ideal(zw0)")
     out = s.run(timeout)
-    result = Comparison(a, b, _relation(out, "raw"), saturation_objects=list(saturations))
+    result = Comparison(a, b, _relation(out, "raw", a, b), saturation_objects=list(saturations))
     for k, sat in enumerate(saturations):
         result.saturated.append((sat.label, _relation(out, f"s{k}")))
     if with_invariants:
@@ -401,6 +428,6 @@ def compare(a: Ideal, b: Ideal, saturations: Sequence[Saturation] = (), zero_set
         result.right_invariants = Invariants(out.int("B_dim"), out.int("B_mult"), out.int("B_size"))
     if zero_sets:
         result.zero_sets = "equal" if out.flag("zero_sets") else "differ"
-        w = [g for g in out.ideal("zero_witness") if g]
+        w = [g for g in out.ideals.get("zero_witness", []) if g]
         result.zero_set_witness = w[0] if w else None
     return result

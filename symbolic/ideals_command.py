@@ -2,7 +2,8 @@
 
 Answers the ideal-theoretic questions of `mvrank.symbolic.questions` with Singular, for exact camera sets of
 `mvrank.symbolic.multiview.CAMERA_SETS`. Exit status: 0 answered; 2 bad usage or no Singular (the message says
-how to install it); 1 when Singular failed on a question (the message quotes it).
+how to install it, or a question out of reach with ``--cameras symbolic``); 1 when Singular failed on a question
+(the message quotes it). With ``all --cameras symbolic`` only the questions within reach are asked.
 """
 
 from __future__ import annotations
@@ -13,12 +14,6 @@ import sys
 from typing import Any
 
 from mvrank.output import write_atomically
-
-SYMBOLIC = ("symbolic cameras (R_i, T_i as parameters of the coefficient field) are out of reach here: eliminating "
-            "the point and the depths over QQ(R_2, T_2, R_3, T_3) for m = 3 did not finish in 300 s with Singular "
-            "(measured; see the README). Use exact cameras: generic, collinear, coplanar or coincident, and several "
-            "--seed values for genericity.")
-
 
 CAMERA_SETS = ("generic", "collinear", "coplanar", "coincident")  # = multiview.CAMERA_SETS (a test checks)
 
@@ -69,9 +64,6 @@ def run(args: argparse.Namespace) -> int:
         print(f"mvrank ideals: unknown question {args.question!r}; one of: {', '.join(QUESTIONS)}, all, list",
               file=sys.stderr)
         return 2
-    if "symbolic" in args.cameras:
-        print(f"mvrank ideals: --cameras symbolic: {SYMBOLIC}", file=sys.stderr)
-        return 2
     bad = [m for m in args.views if m < 2 or m > 6]
     if bad:
         print(f"mvrank ideals: --views: {bad[0]} is outside 2 … 6", file=sys.stderr)
@@ -86,7 +78,8 @@ def run(args: argparse.Namespace) -> int:
     if path is None:
         print(f"mvrank ideals: {how}", file=sys.stderr)
         return 2
-    jobs = [(n, m, k) for k in args.cameras for m in args.views for n in names if QUESTIONS[n].min_views <= m]
+    jobs = [(n, m, k) for k in args.cameras for m in args.views for n in names if QUESTIONS[n].min_views <= m
+            and (k != "symbolic" or args.question != "all" or QUESTIONS[n].symbolic >= m)]
     print(f"mvrank ideals: {len(jobs)} question(s), seed {args.seed}, Singular at {path} ({how})", file=sys.stderr)
     items: Any = jobs
     if sys.stderr.isatty():
@@ -100,6 +93,9 @@ def run(args: argparse.Namespace) -> int:
         except SingularError as exc:
             print(f"mvrank ideals: {name} (m = {m}, {kind} cameras): {exc}", file=sys.stderr)
             return 1
+        except ValueError as exc:  # a question out of reach with symbolic cameras
+            print(f"mvrank ideals: --cameras {kind}: {exc}", file=sys.stderr)
+            return 2
     if args.json:
         text = json.dumps({"format": "mvrank-ideals/1", "seed": args.seed,
                            "answers": [a.as_json() for a in answers]}, indent=1, ensure_ascii=False) + "\n"

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import random
 from collections.abc import Sequence
+from dataclasses import dataclass
 from itertools import combinations
 from typing import Any
 
@@ -32,14 +33,45 @@ import flint
 
 from mvrank.geometry import Camera, cayley_rotation, hat, normalize_cameras
 from mvrank.linalg import cross, matmul, matvec, transpose
-from mvrank.matrix import Pattern, RowLabel, n_l, n_p
+from mvrank.matrix import Pattern, RowLabel, m_l, n_l, n_p
 from mvrank.symbolic.families import derive
 from mvrank.symbolic.ideals import Ideal, eliminate
 from mvrank.symbolic.minors import minors
-from mvrank.symbolic.symbols import camera_values, feature_name
+from mvrank.symbolic.symbols import camera_values, feature_name, symbolic_camera
 
 P, L = "point", "line"
 CAMERA_SETS = ("generic", "collinear", "coplanar", "coincident")
+
+
+@dataclass(frozen=True)
+class SymbolicCameras:
+    """m symbolic cameras: Π_1 = [I, 0] and Π_i = [R_i, T_i] with every entry R{i}_{rc}, T{i}_{r} a parameter of the
+    coefficient field (the names of `mvrank.symbolic.symbols`).
+
+    A computation over QQ(R, T) holds for generic [R_i, T_i] with R_i ∈ GL(3) (outside a proper Zariski-closed
+    set). The rotations are a subvariety of GL(3), so this does not by itself cover generic rotations; the exact
+    camera sets (Cayley rotations) do. Rotations as parameters (R = Cayley(c), scaled by 1 + |c|² to be polynomial)
+    were tried and are out of reach: comparing I₂(M_l) with I₃(N_l) over QQ(c, T) for m = 3 did not finish in
+    600 s, against about 1 s with R free.
+    """
+
+    m: int
+
+    def __len__(self) -> int:
+        return self.m
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return tuple(n for i in range(2, self.m + 1)
+                     for n in [f"R{i}_{r}{c}" for r in (1, 2, 3) for c in (1, 2, 3)] + [f"T{i}_{r}" for r in (1, 2, 3)])
+
+    def camera(self, view: int, g: dict[str, Any]) -> Camera:
+        """Π_view with entries in the ring of `g` (view 1: [I, 0])."""
+        if view == 1:
+            one = g[self.names[0]] ** 0
+            zero = one * 0
+            return Camera([[one if i == j else zero for j in range(3)] for i in range(3)], [zero] * 3)
+        return symbolic_camera(view, lambda n: g[n])
 
 
 # --- camera sets ----------------------------------------------------------------------------------------------
@@ -66,8 +98,11 @@ def _at(R: list, centre: list) -> Camera:
     return Camera([list(r) for r in R], [-t for t in matvec(R, centre)])
 
 
-def cameras(kind: str, m: int, seed: int = 0) -> list[Camera]:
-    """m exact cameras of the given kind (see the module docstring), deterministic for `seed`."""
+def cameras(kind: str, m: int, seed: int = 0) -> Any:
+    """m exact cameras of the given kind (see the module docstring), deterministic for `seed`; for ``symbolic``,
+    `SymbolicCameras` (the seed is not used)."""
+    if kind == "symbolic" and m >= 2:
+        return SymbolicCameras(m)
     if kind not in CAMERA_SETS:
         raise ValueError(f"cameras: kind must be one of {', '.join(CAMERA_SETS)}, got {kind!r}")
     if m < 2:
@@ -270,11 +305,18 @@ def point_minors(cams: Sequence[Camera]) -> Ideal:
     return minors_ideal("trilinear", cams, ring=image_names([P] * len(cams)), label="I₂(M_p) (all 2×2 minors)")
 
 
-def line_minors(cams: Sequence[Camera]) -> Ideal:
+def line_minors(cams: Sequence[Camera] | SymbolicCameras) -> Ideal:
     """I_2(M_l): all 2×2 minors of M_l (23)."""
     m = len(cams)
+    label = "I₂(M_l) (all 2×2 minors)"
+    if isinstance(cams, SymbolicCameras):
+        ring, ctx, g, cam = _setup([L] * m, cams)
+        l = _images(ctx, g, [L] * m)
+        M = m_l(l, [cam[i] for i in range(1, m)])
+        found, _, _ = minors(M, 2, Pattern(L, tuple((L,) for _ in range(m - 1))).row_labels())
+        return Ideal.from_flint([mn.poly for mn in found], ring, label).with_params(cams.names)
     pat = Pattern(L, tuple((L,) for _ in range(m - 1)))
-    return minors_ideal("minors", cams, pattern=pat, ring=image_names([L] * m), label="I₂(M_l) (all 2×2 minors)")
+    return minors_ideal("minors", cams, pattern=pat, ring=image_names([L] * m), label=label)
 
 
 def inclusion_minors(cams: Sequence[Camera], four_view: bool | None = None) -> Ideal:
@@ -345,13 +387,12 @@ def n_p_ideal(cams: Sequence[Camera]) -> Ideal:
     return Ideal.from_flint(n_p_minors(cams), ring, "I_{m+4}(N_p) (maximal minors)")
 
 
-def n_l_ideal(cams: Sequence[Camera]) -> Ideal:
+def n_l_ideal(cams: Sequence[Camera] | SymbolicCameras) -> Ideal:
     """I_3(N_l): the 3×3 minors of N_l (13) (rank N_l ≤ 2, Lemma 2)."""
     m = len(cams)
-    ring = image_names([L] * m)
-    ctx, g = _ring(ring)
-    N = n_l([_const_cam(ctx, c) for c in cams], _images(ctx, g, [L] * m))
-    return Ideal.from_flint(_all_minors(N, 3), ring, "I₃(N_l) (3×3 minors)")
+    ring, ctx, g, cam = _setup([L] * m, cams)
+    N = n_l(cam, _images(ctx, g, [L] * m))
+    return _with(Ideal.from_flint(_all_minors(N, 3), ring, "I₃(N_l) (3×3 minors)"), cams)
 
 
 # --- the paper's written forms ----------------------------------------------------------------------------------
@@ -416,23 +457,22 @@ def pairs_and_triples_forms(cams: Sequence[Camera]) -> Ideal:
     return Ideal.from_flint(polys, ring, "(18) + (19) of every pair and triple (each its own reference)")
 
 
-def paper_line_forms(cams: Sequence[Camera]) -> Ideal:
+def paper_line_forms(cams: Sequence[Camera] | SymbolicCameras) -> Ideal:
     """(25) and (26) for 2 ≤ i < j ≤ m, as written."""
     m = len(cams)
-    ring = image_names([L] * m)
-    ctx, g = _ring(ring)
+    ring, ctx, g, cam = _setup([L] * m, cams)
     l = _images(ctx, g, [L] * m)
     H1 = hat(l[0])
     polys = []
     for i, j in combinations(range(1, m), 2):
-        (Ri, Ti), (Rj, Tj) = _rt(ctx, cams[i]), _rt(ctx, cams[j])
+        (Ri, Ti), (Rj, Tj) = (cam[i].R, cam[i].T), (cam[j].R, cam[j].T)
         a = matmul([l[i]], matmul(Ri, H1))[0]  # l_iᵀ R_i l̂_1
         b = matmul([l[j]], matmul(Rj, H1))[0]  # l_jᵀ R_j l̂_1
         polys.append(sum((p * q for p, q in zip(a, matvec(transpose(Rj), l[j]), strict=True)), a[0] * 0))  # (25)
         lt_i = sum((p * q for p, q in zip(l[i], Ti, strict=True)), a[0] * 0)
         lt_j = sum((p * q for p, q in zip(l[j], Tj, strict=True)), a[0] * 0)
         polys += [lt_j * a[k] - lt_i * b[k] for k in range(3)]  # (26)
-    return Ideal.from_flint(polys, ring, "(25) + (26) as written (2 ≤ i < j ≤ m)")
+    return _with(Ideal.from_flint(polys, ring, "(25) + (26) as written (2 ≤ i < j ≤ m)"), cams)
 
 
 def paper_point_line_forms(cams: Sequence[Camera]) -> Ideal:
@@ -473,14 +513,38 @@ def paper_homography_forms(cams: Sequence[Camera], plane: Sequence[Any]) -> Idea
 # --- saturating ideals ------------------------------------------------------------------------------------------
 
 
-def irrelevant(ring: Sequence[str], base: str) -> Ideal:
+def irrelevant(ring: Sequence[str], base: str, params: Sequence[str] = ()) -> Ideal:
     """⟨base_1, base_2, base_3⟩: the irrelevant ideal of one view's P² (base such as ``x2`` or ``l1``)."""
     _, g = _ring(ring)
-    return Ideal.from_flint(_vector(g, base), ring, f"⟨{base}⟩")
+    return Ideal.from_flint(_vector(g, base), ring, f"⟨{base}⟩").with_params(params)
 
 
-def norm(ring: Sequence[str], base: str) -> Ideal:
+def norm(ring: Sequence[str], base: str, params: Sequence[str] = ()) -> Ideal:
     """⟨baseᵀbase⟩ = ⟨b_1² + b_2² + b_3²⟩: positive over ℝ for a nonzero vector, not in a polynomial ring."""
     _, g = _ring(ring)
     v = _vector(g, base)
-    return Ideal.from_flint([sum((c * c for c in v), v[0] * 0)], ring, f"⟨{base}ᵀ{base}⟩")
+    return Ideal.from_flint([sum((c * c for c in v), v[0] * 0)], ring, f"⟨{base}ᵀ{base}⟩").with_params(params)
+
+
+# --- rings of symbolic or exact cameras --------------------------------------------------------------------------
+
+
+def ring_of(kinds: Sequence[str], cams: Any) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """(ring names, parameters): the image variables, and for symbolic cameras their parameters as well."""
+    names = image_names(kinds)
+    if isinstance(cams, SymbolicCameras):
+        return names + cams.names, cams.names
+    return names, ()
+
+
+def _setup(kinds: Sequence[str], cams: Any) -> tuple[tuple[str, ...], Any, dict[str, Any], list[Camera]]:
+    """(ring names, ctx, generators, cameras with entries in ctx) for exact or symbolic cameras."""
+    ring, _ = ring_of(kinds, cams)
+    ctx, g = _ring(ring)
+    if isinstance(cams, SymbolicCameras):
+        return ring, ctx, g, [cams.camera(i, g) for i in range(1, cams.m + 1)]
+    return ring, ctx, g, [_const_cam(ctx, c) for c in cams]
+
+
+def _with(I: Ideal, cams: Any) -> Ideal:
+    return I.with_params(cams.names) if isinstance(cams, SymbolicCameras) else I

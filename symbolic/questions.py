@@ -89,6 +89,16 @@ class Question:
     statements: tuple[str, ...]
     min_views: int
     run: Callable[[Sequence[Any], Answer, random.Random], None]
+    symbolic: int = 0  # the largest m answered with symbolic cameras (0: none; see SYMBOLIC)
+
+
+SYMBOLIC = ("With symbolic cameras (every entry of R_i, T_i a parameter: QQ(R, T), R_i ∈ GL(3) generic) only the "
+            "line questions are within reach: eliminating the point and the depths for the multiview ideal J over "
+            "QQ(R_2, T_2, R_3, T_3) (m = 3) did not finish in 300 s, nor with Cayley-parametrised rotations; deciding "
+            "I₂(M_p) ⊆ I₇(N_p) over QQ(R, T) for m = 3 did not finish in 120 s; the line questions for m = 4 did not "
+            "finish in 290 s; and with rotations as parameters "
+            "even I₂(M_l) against I₃(N_l) did not finish in 600 s (Singular, this 2-core machine). Use exact "
+            "cameras (generic, collinear, coplanar, coincident) with several seeds.")
 
 
 # --- saturations ---------------------------------------------------------------------------------------------
@@ -98,15 +108,16 @@ def _bases(kinds: Sequence[str]) -> list[str]:
     return [("x" if k == P else "l") + str(i) for i, k in enumerate(kinds, start=1)]
 
 
-def saturations(kinds: Sequence[str], norms: bool = False) -> list[Saturation]:
-    """⟨view 1⟩, then ⟨view 1⟩·…·⟨view m⟩, then (with `norms`) also every ⟨vᵀv⟩ of the views."""
-    ring = mv.image_names(kinds)
+def saturations(kinds: Sequence[str], norms: bool = False, cams: Any = None) -> list[Saturation]:
+    """⟨view 1⟩, then ⟨view 1⟩·…·⟨view m⟩, then (with `norms`) also every ⟨vᵀv⟩ of the views (in the ring of
+    `cams`: with symbolic cameras their parameters are part of it)."""
+    ring, params = mv.ring_of(kinds, cams)
     bases = _bases(kinds)
-    irr = tuple(mv.irrelevant(ring, b) for b in bases)
+    irr = tuple(mv.irrelevant(ring, b, params) for b in bases)
     out = [Saturation(f"⟨{bases[0]}⟩", irr[:1]),
            Saturation(f"⟨{bases[0]}⟩·…·⟨{bases[-1]}⟩ (all views' irrelevant ideals)", irr)]
     if norms:
-        quad = tuple(mv.norm(ring, b) for b in bases)
+        quad = tuple(mv.norm(ring, b, params) for b in bases)
         out.append(Saturation(f"the irrelevant ideals and ⟨{bases[0]}ᵀ{bases[0]}⟩ … ⟨{bases[-1]}ᵀ{bases[-1]}⟩",
                               irr + quad))
     return out
@@ -162,18 +173,24 @@ def _lemma_1(cams, ans, rng) -> None:
                             compare(mv.point_minors(cams), mv.n_p_ideal(cams), saturations(kinds, norms=True))))
 
 
+def _exact(cams: Any) -> bool:
+    """Exact cameras; with symbolic ones the saturations by the quadrics lᵀl are left out (out of reach: the
+    saturation by ⟨l1ᵀl1⟩ … over QQ(R, T), m = 3, did not finish in 40 s)."""
+    return not isinstance(cams, mv.SymbolicCameras)
+
+
 def _lines_minors(cams, ans, rng) -> None:
     kinds = [L] * len(cams)
     ans.comparisons.append(("I₂(M_l) vs I₃(N_l)",
-                            compare(mv.line_minors(cams), mv.n_l_ideal(cams), saturations(kinds, norms=True),
+                            compare(mv.line_minors(cams), mv.n_l_ideal(cams), saturations(kinds, _exact(cams), cams),
                                     zero_sets=True)))
 
 
 def _lines_paper(cams, ans, rng) -> None:
     kinds = [L] * len(cams)
     ans.comparisons.append(("(25)+(26) as written vs I₃(N_l)",
-                            compare(mv.paper_line_forms(cams), mv.n_l_ideal(cams), saturations(kinds, norms=True),
-                                    zero_sets=True)))
+                            compare(mv.paper_line_forms(cams), mv.n_l_ideal(cams),
+                                    saturations(kinds, _exact(cams), cams), zero_sets=True)))
 
 
 def _lines_multiview(cams, ans, rng) -> None:
@@ -295,9 +312,9 @@ QUESTIONS: dict[str, Question] = {q.name: q for q in (
              _points_quadrilinear),
     Question("lemma-1", "the maximal minors of N_p against the 2×2 minors of M_p", ("lemma-1",), 2, _lemma_1),
     Question("lines-minors", "the 2×2 minors of M_l against the 3×3 minors of N_l", ("lemma-2", "corollary-3"), 3,
-             _lines_minors),
+             _lines_minors, symbolic=3),
     Question("lines-paper", "(25) + (26) as written against the 3×3 minors of N_l",
-             ("corollary-3", "eq-25", "eq-26"), 3, _lines_paper),
+             ("corollary-3", "eq-25", "eq-26"), 3, _lines_paper, symbolic=3),
     Question("lines-multiview", "the 3×3 minors of N_l against the vanishing ideal of line coimages",
              ("lemma-2",), 3, _lines_multiview),
     Question("inclusion", "the 3×3 minors of M_lp: factors, saturation, multilinear generators", ("lemma-3",), 3,
@@ -318,6 +335,9 @@ def ask(name: str, views: int = 3, cameras: str = "generic", seed: int = 0) -> A
     q = QUESTIONS[name]
     if views < q.min_views:
         raise ValueError(f"question {name!r} needs at least {q.min_views} views, got {views}")
+    if cameras == "symbolic" and views > q.symbolic:
+        reach = f"up to m = {q.symbolic}" if q.symbolic else "not"
+        raise ValueError(f"question {name!r} is answered with symbolic cameras {reach}. {SYMBOLIC}")
     cams = mv.cameras(cameras, views, seed)
     ans = Answer(name, views, cameras, seed, q.statements)
     start = time.perf_counter()

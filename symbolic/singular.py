@@ -11,6 +11,8 @@ printed on lines that start with ``@@``:
 - ``@@int TAG VALUE`` — an integer (a dimension, a degree, 0/1 for a yes/no question);
 - ``@@ideal TAG N`` then, per polynomial, ``@@poly`` and one ``@@t COEFF E1,E2,…`` line per term — an ideal,
   term by term (leading coefficient and exponent vector), so reading it back needs no parser of polynomial text;
+- ``@@idx TAG K1,K2,…`` — positions (1-based) in an ideal given to the script, for example its generators that
+  another ideal does not contain (the witnesses, read back from the Python side's own generators);
 - ``@@done`` — the script ran to its end.
 
 Singular does not stop at an error (it prints ``? …`` and goes on) and exits 0 either way, so `run` reads the
@@ -125,6 +127,7 @@ class Output:
 
     ints: dict[str, int] = field(default_factory=dict)
     ideals: dict[str, list[Terms]] = field(default_factory=dict)
+    indices: dict[str, list[int]] = field(default_factory=dict)  # ``@@idx TAG 1,4,…`` (0-based here)
     text: str = ""
 
     def ideal(self, tag: str) -> list[Terms]:
@@ -168,6 +171,8 @@ def parse(text: str, nvars: int) -> Output:
             if len(exps) != nvars:
                 raise SingularError(f"Singular output: exponent vector of length {len(exps)}, ring has {nvars}")
             current[-1][exps] = Fraction(rest[0])
+        elif head == "idx":
+            out.indices[rest[0]] = [int(k) - 1 for k in rest[1].split(",") if k] if len(rest) > 1 else []
         elif head == "done":
             done = True
     if not done:
@@ -176,13 +181,24 @@ def parse(text: str, nvars: int) -> Output:
 
 
 class Script:
-    """A Singular script over QQ[names] (ordering `order`), built line by line."""
+    """A Singular script over QQ[names] (ordering `order`), built line by line.
 
-    def __init__(self, names: Sequence[str], order: str = "dp") -> None:
+    Names listed in `params` are parameters of the coefficient field instead, QQ(params)[the other names]: a
+    computation there holds for generic values of the parameters (symbolic cameras). Polynomials are still written
+    in all of `names`; the answers of such a script are integers and generator indices, never polynomials.
+    """
+
+    def __init__(self, names: Sequence[str], order: str = "dp", params: Sequence[str] = ()) -> None:
         check_names(names)
         self.names = tuple(names)
-        self.nvars = len(self.names)  # length of the exponent vectors printed (a script may end in another ring)
-        self.lines = [PREAMBLE, f"ring r = 0, ({', '.join(self.names)}), {order};"]
+        unknown = [p for p in params if p not in self.names]
+        if unknown:
+            raise ValueError(f"Singular: parameters {unknown} are not among the names")
+        self.params = tuple(params)
+        variables = [n for n in self.names if n not in self.params]
+        self.nvars = len(variables)  # length of the exponent vectors printed (a script may end in another ring)
+        field = f"(0, {', '.join(self.params)})" if self.params else "0"
+        self.lines = [PREAMBLE, f"ring r = {field}, ({', '.join(variables)}), {order};"]
 
     def ideal(self, name: str, gens: Sequence[Terms]) -> None:
         """``ideal NAME = g1, g2, …;`` (the zero ideal when `gens` is empty)."""

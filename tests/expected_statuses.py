@@ -24,7 +24,7 @@ EXPECTED = {
     "lemma-2/rank-identity": "proved",
     "lemma-2/upper-bound": "proved",
     "lemma-2/generic-rank": "proved",
-    "lemma-2/ideal": "verified",
+    "lemma-2/ideal": "holds-after-saturation",
     "comment-2/direction": "proved",
     "comment-2/distance-scale": "proved",
     "comment-2/distance": "false-as-stated",

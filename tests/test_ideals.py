@@ -338,11 +338,25 @@ def test_ideals_command_usage_errors(capsys, monkeypatch, tmp_path):
     assert main(["ideals", "quadrilinear", "--views", "3"]) == 2
     assert "at least 4 views" in capsys.readouterr().err
     assert main(["ideals", "points-minors", "--views", "9"]) == 2
-    assert main(["ideals", "points-minors", "--cameras", "symbolic"]) == 2
-    assert "out of reach" in capsys.readouterr().err
     monkeypatch.setenv("MVRANK_SINGULAR", str(tmp_path / "nothing"))
     assert main(["ideals", "points-minors"]) == 2
     assert "MVRANK_SINGULAR" in capsys.readouterr().err
+
+
+@needs_singular
+def test_symbolic_cameras_where_in_reach(capsys):
+    assert main(["ideals", "points-minors", "--cameras", "symbolic"]) == 2
+    assert "did not finish in 300 s" in capsys.readouterr().err
+    with pytest.raises(ValueError, match="symbolic cameras not"):
+        ask("lemma-1", 3, "symbolic")
+    a = ask("lines-minors", 3, "symbolic")
+    c = a.comparison("I₂(M_l) vs I₃(N_l)")
+    assert c.left.params == c.right.params == mv.SymbolicCameras(3).names
+    assert c.raw.relation == "strictly-contained" and c.witness() is not None
+    assert all("R2_11" not in n for n in c.left.ring[:9])  # images first, then the camera parameters
+    # agrees with the exact generic cameras (a specialisation)
+    exact = ask("lines-minors", 3, "generic").comparison("I₂(M_l) vs I₃(N_l)")
+    assert [r.relation for _, r in c.saturated] == [r.relation for _, r in exact.saturated][:2]
 
 
 @needs_singular

@@ -49,7 +49,7 @@ def test_claim_checks_as_expected(cid: str) -> None:
     if cid in OPEN:
         assert claim.open_reason and "ideal" in claim.open_reason and not proof
     elif cid in IDEAL_CLAIMS:
-        assert evidence and all(step.kind == "ideal" for step, _ in evidence) and not proof
+        assert evidence and all(step.kind == "ideal" for step, _ in evidence + proof)
     else:
         assert proof or refute
     for target in uses(claim):
