@@ -565,13 +565,13 @@ class IdealAnswer(Step):
     certificate: bool = False
 
     def check(self) -> Outcome:
-        from mvrank.symbolic.questions import ask
+        from mvrank.symbolic.questions import ask_once
         from mvrank.symbolic.singular import find_singular
 
         path, how = find_singular()
         if path is None:
             return Outcome(False, f"not computed: {how}", data={"not_computed": how})
-        answer = ask(self.question, self.views, self.cameras, self.seed)
+        answer = ask_once(self.question, self.views, self.cameras, self.seed)
         holds, detail, data = self.accept(answer)
         data = {"question": self.question, "views": self.views, "cameras": self.cameras, "seed": self.seed, **data}
         detail = f"{self.question} (m = {self.views}, {self.cameras} cameras, seed {self.seed}): {detail}"

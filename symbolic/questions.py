@@ -26,6 +26,7 @@ xᵀx > 0 or lᵀl > 0 (true over ℝ, false in a polynomial ring) — those qua
 
 from __future__ import annotations
 
+import functools
 import random
 import time
 from collections.abc import Callable, Sequence
@@ -344,3 +345,9 @@ def ask(name: str, views: int = 3, cameras: str = "generic", seed: int = 0) -> A
     q.run(cams, ans, random.Random(f"mvrank-question:{name}:{views}:{cameras}:{seed}"))
     ans.seconds = time.perf_counter() - start
     return ans
+
+
+@functools.lru_cache(maxsize=64)
+def ask_once(name: str, views: int = 3, cameras: str = "generic", seed: int = 0) -> Answer:
+    """`ask`, computed once per process for the same arguments (several claims read one answer; do not mutate it)."""
+    return ask(name, views, cameras, seed)
