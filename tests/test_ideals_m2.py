@@ -1,12 +1,15 @@
 """Macaulay2 as a second opinion on the Singular ideal comparisons (`mvrank.symbolic.macaulay2`), and witness checks.
 
 For each question of `mvrank.symbolic.questions.QUESTIONS` (m = 3 and m = 4, generic cameras; m = 4 collinear and
-coplanar cameras for points-minors, points-bilinear and lines-minors), every comparison's raw relation and its
+coplanar cameras for the questions of DEGENERATE), every comparison's raw relation and its
 relation after each saturation are recomputed in Macaulay2 from the raw generators and must equal Singular's.
 
-Witnesses, without a CAS: where a points question finds its ideal strictly inside the multiview ideal J, the
-witness (a generator of J outside the left ideal) must vanish at the exact images Π_i X of random rational points
-and must not be the zero polynomial; Macaulay2 must agree that it is not in the left ideal.
+Witnesses, without a CAS: wherever a question finds its ideal strictly inside a vanishing ideal (J, J_l, J_lp, J_pl,
+J_π), the witness (a generator of the vanishing ideal outside the left ideal) must vanish at exact points of the
+variety built directly from random rational points (images Π_iX, coimages (Π_iX) × (Π_iY), lines through the Π_iX,
+points of the plane) and must not be the zero polynomial; Macaulay2 must agree that it is not in the left ideal.
+m = 4 collinear and coplanar cameras are also checked for points-minors, points-pairs-triples, points-bilinear,
+lines-minors and lines-multiview.
 
 Time: Singular's answers and Macaulay2's scripts run two at a time (threads driving subprocesses, one job per
 question); every comparison of every question runs, about 2 minutes on a shared 2-core machine (the m = 4
@@ -24,6 +27,7 @@ from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
+import flint
 import pytest
 
 from mvrank.symbolic import multiview as mv
@@ -40,11 +44,20 @@ if find_singular()[0] is None:
 SLOW = os.environ.get("MVRANK_FAST_IDEALS", "") in ("", "0")
 SLOW_CASES = {(4, "generic", n) for n in ("inclusion", "quadrilinear", "lemma-1", "lines-paper")}
 LEFT_OUT: set[tuple[int, str, str, str]] = set()  # comparisons not recomputed (none)
-DEGENERATE = ("points-minors", "points-bilinear", "lines-minors")
-WITNESS_QUESTIONS = ("points-minors", "points-paper", "points-bilinear")
+DEGENERATE = ("points-minors", "points-pairs-triples", "points-bilinear", "lines-minors", "lines-multiview")
+# comparisons against a vanishing ideal (the right side), by the suffix of their role
+VANISHING = (" vs J", " vs J_l", " vs J_lp", " vs J_pl", " vs J_π")
 M2_TIMEOUT = 120
 
 Case = tuple[int, str, str]
+# the roles of each question's comparisons (as `ask` names them), for selecting the witness cases
+_ROLES = {"points-minors": ("I₂(M_p) vs J",), "points-paper": ("(18)+(19) as written vs J",),
+          "points-pairs-triples": ("(18)+(19) of all pairs and triples vs J",),
+          "points-bilinear": ("2-focals (bilinear) vs J",), "points-focals": ("2,3,4-focals vs J",),
+          "points-quadrilinear": ("2+3-focals vs J",), "lines-multiview": ("I₃(N_l) vs J_l",),
+          "inclusion": ("I₃(M_lp) vs J_lp",), "point-line-line": ("I₂(M_pl) vs J_pl", "(41) as written vs J_pl"),
+          "quadrilinear": ("three-view parts of J_lp vs J_lp",),
+          "planar": ("I₂(M_p + plane row) vs J_π", "(45) as written vs J_π")}
 CASES: list[Case] = (
     [(m, "generic", n) for m in (3, 4) for n, q in QUESTIONS.items() if q.min_views <= m]
     + [(4, kind, n) for kind in ("collinear", "coplanar") for n in DEGENERATE])
@@ -57,7 +70,7 @@ def _param(case: Case) -> Any:
 
 
 def _witness_case(name: str, role: str, cmp: Comparison) -> bool:
-    return name in WITNESS_QUESTIONS and role.endswith("vs J") and cmp.raw.relation == "strictly-contained"
+    return role.endswith(VANISHING) and cmp.raw.relation == "strictly-contained"
 
 
 def _job(case: Case) -> dict[str, Any]:
@@ -141,20 +154,47 @@ def _evaluate(terms: dict, values: list[Fraction]) -> Fraction:
     return total
 
 
-def _image_point(ring: tuple[str, ...], cams: list, X: list[Fraction]) -> list[Fraction]:
-    """The values of x{i}_c = (Π_i X)_c, in the order of `ring`."""
-    images = {}
+def _project(cam, X: list[Fraction]) -> list[Fraction]:
+    return [sum((_fraction(a) * x for a, x in zip(row, X, strict=True)), Fraction(0)) for row in cam.P]
+
+
+def _cross(u: list[Fraction], v: list[Fraction]) -> list[Fraction]:
+    return [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+
+
+def _image_point(ring: tuple[str, ...], cams: list, X: list[Fraction], role: str = " vs J", rng=None,
+                 Y: list[Fraction] | None = None) -> list[Fraction]:
+    """Exact values, in the order of `ring`, of a point of the variety whose vanishing ideal is the right side of
+    `role`: images x_i = Π_iX (J, J_π), coimages (Π_iX) × (Π_iY) (J_l), a line through Π_1X with the images Π_iX
+    (J_lp), or Π_1X with lines through the Π_iX (J_pl)."""
+    values = {}
     for i, cam in enumerate(cams, start=1):
-        for c, row in enumerate(cam.P, start=1):
-            images[f"x{i}_{c}"] = sum((_fraction(a) * x for a, x in zip(row, X, strict=True)), Fraction(0))
-    return [images[n] for n in ring]
+        x = _project(cam, X)
+        if role.endswith(" vs J_l"):
+            f, base = _cross(x, _project(cam, Y)), "l"
+        elif (role.endswith(" vs J_lp") and i == 1) or (role.endswith(" vs J_pl") and i > 1):
+            f, base = _cross(x, [_random_rational(rng) for _ in range(3)]), "l"
+        else:
+            f, base = x, "x"
+        for c in range(3):
+            values[f"{base}{i}_{c + 1}"] = f[c]
+    return [values[n] for n in ring]
+
+
+def _world_point(rng: random.Random, role: str, facts: dict) -> list[Fraction]:
+    """A random rational point of P³ (finite or at infinity); on the plane of the answer for J_π."""
+    if role.endswith(" vs J_π"):
+        B = mv.plane_basis([flint.fmpq(Fraction(c).numerator, Fraction(c).denominator) for c in facts["plane"]])
+        s = [_random_rational(rng) for _ in range(3)]
+        return [sum((_fraction(b) * t for b, t in zip(row, s, strict=True)), Fraction(0)) for row in B]
+    return [_random_rational(rng) for _ in range(3)] + [Fraction(rng.choice([0, 1, 1, 1]))]
 
 
 def _random_rational(rng: random.Random) -> Fraction:
     return Fraction(rng.randint(-9, 9), rng.randint(1, 5))
 
 
-WITNESS_CASES = [c for c in CASES if c[2] in WITNESS_QUESTIONS]
+WITNESS_CASES = [c for c in CASES if any(role.endswith(VANISHING) for role in _ROLES.get(c[2], ()))]
 
 
 @pytest.mark.parametrize("case", [_param(c) for c in WITNESS_CASES])
@@ -170,15 +210,16 @@ def test_witness_vanishes_on_the_images(jobs, case: Case) -> None:
         w = cmp.raw.b_not_in_a
         assert w and any(c != 0 for c in w.values()), f"{case} {role!r}: no nonzero witness"
         ring = cmp.left.ring
-        assert set(ring) == set(mv.image_names([mv.P] * m))
-        for _ in range(6):  # exact images of random rational points (finite and at infinity)
-            X = [_random_rational(rng) for _ in range(3)] + [Fraction(rng.choice([0, 1, 1, 1]))]
-            assert _evaluate(w, _image_point(ring, cams, X)) == 0, f"{case} {role!r}: witness ≠ 0 at Π X, X = {X}"
+        for _ in range(6):  # exact points of the variety (random rational points, finite and at infinity)
+            X, Y = _world_point(rng, role, res["answer"].facts), _world_point(rng, role, res["answer"].facts)
+            point = _image_point(ring, cams, X, role, rng, Y)
+            assert _evaluate(w, point) == 0, f"{case} {role!r}: witness ≠ 0 on the variety, X = {X}"
         # not identically zero: nonzero somewhere in (Q³)^m (a random point, almost surely off the variety)
         assert any(_evaluate(w, [_random_rational(rng) for _ in ring]) != 0 for _ in range(10))
         assert res["m2"][role]["members"] == [False], f"{case} {role!r}: Macaulay2 puts the witness in the left ideal"
         checked += 1
-    assert checked, f"{case}: no strictly-contained comparison against J to check"
+    if not checked:
+        pytest.skip(f"{case}: no comparison strictly inside a vanishing ideal (nothing to witness)")
 
 
 # --- the bridge itself, on a tiny example --------------------------------------------------------------------------
