@@ -117,8 +117,9 @@ def test_ideal_claims_carry_singulars_verdicts(quick):
     for cid in IDEAL_CLAIMS:
         ideal = [s for s in by_id[cid].steps if s.kind == "ideal"]
         assert ideal and all(s.ok for s in ideal), cid
-        for s in ideal:
-            assert s.data["comparison"]["verdict"] and s.data["cameras"] == "generic", cid
+        for s in ideal:  # exact generic cameras as evidence; symbolic cameras (generic by construction) as a proof
+            assert s.data["comparison"]["verdict"], cid
+            assert s.data["cameras"] == ("symbolic" if s.part == "proof" else "generic"), cid
 
 
 def test_ideal_claims_open_without_singular(monkeypatch, tmp_path):
