@@ -332,14 +332,43 @@ def scripts(claim_id: str, steps: Sequence[tuple[str, Step]]) -> dict[str, str] 
     return out
 
 
+def ideal_scripts(claim_id: str, steps: Sequence[tuple[str, Step]]) -> dict[str, str]:
+    """{file name: Macaulay2 script} for the claim's `IdealAnswer` steps with exact cameras: each recomputes its
+    comparison from the raw generators (`mvrank.symbolic.macaulay2`) and asserts Singular's relations (needs
+    Singular now, to rebuild the comparison; Macaulay2 alone to re-check)."""
+    from mvrank.proofs.kernel import IdealAnswer
+    from mvrank.symbolic.macaulay2 import m2_comparison_script
+    from mvrank.symbolic.questions import ask_once
+    from mvrank.symbolic.singular import find_singular
+
+    out: dict[str, str] = {}
+    wanted = [s for _, s in steps if isinstance(s, IdealAnswer) and s.role and s.cameras != "symbolic"]
+    if not wanted or find_singular()[0] is None:
+        return out
+    for k, step in enumerate(wanted, start=1):
+        cmp = ask_once(step.question, step.views, step.cameras, step.seed).comparison(step.role)
+        header = (f"-- Claim {claim_id}, ideal step {k}: {step.text}\n-- mvrank ideals {step.question} --views "
+                  f"{step.views} --cameras {step.cameras} --seed {step.seed}: {cmp.verdict}\n")
+        out[f"{file_stem(claim_id)}.ideal-{k}.m2"] = header + m2_comparison_script(cmp, cmp.saturation_objects,
+                                                                                    expect=True)
+    return out
+
+
 def export(directory: str, claims: Sequence[tuple[str, Sequence[tuple[str, Step]]]]) -> list[str]:
     """Write the scripts of every claim into `directory` (each file atomically) and an INDEX.md; returns the paths."""
     os.makedirs(directory, exist_ok=True)
     written, index = [], ["# mvrank certificates", "", "Re-check: `M2 --script FILE.m2`, `Singular -q FILE.sing`.", ""]
     for claim_id, steps in claims:
+        ideal = ideal_scripts(claim_id, steps)
+        for name, text in ideal.items():
+            path = os.path.join(directory, name)
+            write_atomically(path, text)
+            written.append(path)
+            index.append(f"- `{claim_id}`: `{name}` (Macaulay2 recomputation of an ideal comparison)")
         texts = scripts(claim_id, steps)
         if texts is None:
-            index.append(f"- `{claim_id}`: no polynomial step (numeric or structural evidence only)")
+            if not ideal:
+                index.append(f"- `{claim_id}`: no polynomial step (numeric or structural evidence only)")
             continue
         for ext, text in texts.items():
             path = os.path.join(directory, f"{file_stem(claim_id)}.{ext}")

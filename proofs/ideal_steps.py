@@ -23,7 +23,7 @@ def asked(size: Size, question: str, role: str, accepted: tuple[str, ...], text:
           refutes: bool = False) -> list[Step]:
     """One step per m: comparison `role` of `question` has a verdict starting with one of `accepted`."""
     return [IdealAnswer(f"{text} (m = {m})", question, m, verdict_is(role, *accepted), seed=size.seed,
-                        refutes=refutes) for m in views(size, low)]
+                        refutes=refutes, role=role) for m in views(size, low)]
 
 
 def fact(size: Size, question: str, key: str, expected: Any, text: str, low: int = 3) -> list[Step]:

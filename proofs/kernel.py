@@ -563,6 +563,7 @@ class IdealAnswer(Step):
     refutes: bool = False
     kind: str = "ideal"
     certificate: bool = False
+    role: str = ""  # the comparison `accept` reads (set by `verdict_is` users): exported as a Macaulay2 script
 
     def check(self) -> Outcome:
         from mvrank.symbolic.questions import ask_once

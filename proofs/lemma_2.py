@@ -279,7 +279,7 @@ def ideal() -> Claim:
         proof=lambda size: [IdealAnswer(
             "over ℚ(R, T): I₂(M_l) : ⟨l1⟩^∞ = I₃(N_l) : ⟨l1⟩^∞ (m = 3, Singular)", "lines-minors", 3,
             verdict_is("I₂(M_l) vs I₃(N_l)", "equal-after-saturation by ⟨l1⟩"), cameras="symbolic",
-            certificate=True)],
+            certificate=True, role="I₂(M_l) vs I₃(N_l)")],
         evidence=lambda size: ideal_steps.asked(
             size, "lines-minors", "I₂(M_l) vs I₃(N_l)", ("equal-after-saturation by ⟨l1⟩",),
             "M_l's and N_l's minors: equal after saturation by the irrelevant ideal ⟨l1⟩ of view 1 (Singular)"),

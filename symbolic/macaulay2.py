@@ -72,10 +72,14 @@ def _ideal(name: str, I: Ideal, names: Sequence[str]) -> str:
     return f"{name} = ideal(matrix(mvR, {{{{\n    " + ",\n    ".join(polys) + "}}));"
 
 
-def m2_comparison_script(cmp: Comparison, saturations: Sequence[Saturation], members: Sequence[Terms] = ()) -> str:
+def m2_comparison_script(cmp: Comparison, saturations: Sequence[Saturation], members: Sequence[Terms] = (),
+                         expect: bool = False) -> str:
     """The Macaulay2 script that recomputes `cmp`'s raw relation and its relation after each of `saturations`
     (both raw ideals saturated by each ideal of a `Saturation` in turn), from the raw generators; with `members`,
-    also whether each of those polynomials lies in the raw left ideal. See the module docstring for the output."""
+    also whether each of those polynomials lies in the raw left ideal. See the module docstring for the output.
+
+    With `expect`, the script is a standalone certificate: it asserts that each relation is the one `cmp` holds
+    (Singular's), so Macaulay2 exits nonzero on any disagreement, and prints ``ok`` at the end."""
     ring = cmp.left.ring
     for I in (cmp.right, *(S for sat in saturations for S in sat.by)):
         if I.ring != ring:
@@ -97,6 +101,8 @@ def m2_comparison_script(cmp: Comparison, saturations: Sequence[Saturation], mem
         _ideal("mvB", cmp.right, names),
         'print("@@raw " | mvRel(mvA, mvB));',
     ]
+    if expect:
+        lines.append(f'assert(mvRel(mvA, mvB) == "{cmp.raw.relation}");')
     for k, sat in enumerate(saturations):
         lines.append(f"-- saturation {k}: {sat.label}")
         lines.append(f"mvA{k} = mvA; mvB{k} = mvB;")
@@ -104,10 +110,12 @@ def m2_comparison_script(cmp: Comparison, saturations: Sequence[Saturation], mem
             lines.append(_ideal(f"mvS{k}x{j}", S, names))
             lines.append(f"mvA{k} = saturate(mvA{k}, mvS{k}x{j}); mvB{k} = saturate(mvB{k}, mvS{k}x{j});")
         lines.append(f'print("@@sat {k} " | mvRel(mvA{k}, mvB{k}));')
+        if expect:
+            lines.append(f'assert(mvRel(mvA{k}, mvB{k}) == "{cmp.saturated[k][1].relation}");')
     for k, w in enumerate(members):
         lines.append(_ideal(f"mvW{k}", Ideal(ring, (w,)), names))
         lines.append(f'print("@@member {k} " | (if isSubset(mvW{k}, mvA) then "1" else "0"));')
-    lines += ['print "@@done";', "exit 0;"]
+    lines += ['print "@@done";'] + (['print "ok";'] if expect else []) + ["exit 0;"]
     return "\n".join(lines) + "\n"
 
 

@@ -256,3 +256,26 @@ def test_output_that_is_incomplete_or_wrong_raises() -> None:
     bad = Comparison(cmp.left, Ideal(("a",), ({(1,): Fraction(1)},), "⟨a⟩"), cmp.raw)
     with pytest.raises(ValueError, match="another ring"):
         m2_comparison_script(bad, [])
+
+
+# --- the ideal steps of `mvrank verify --export-certificates` ---------------------------------------------------
+
+
+def test_exported_ideal_certificates_recheck_and_catch_tampering(tmp_path) -> None:
+    from mvrank.cli import main
+    from mvrank.proofs.certificates import check_script
+
+    out = tmp_path / "certs"
+    assert main(["verify", "--quick", "--only", "corollary-1/generators", "corollary-3/only-constraints",
+                 "--export-certificates", str(out)]) == 0
+    scripts = sorted(out.glob("*.ideal-*.m2"))
+    assert len(scripts) == 4  # two ideal steps per claim at m = 3
+    for path in scripts:
+        holds, tail = check_script(str(path), timeout=M2_TIMEOUT)
+        assert holds, f"{path.name}: {tail}"
+    text = scripts[0].read_text()
+    wrong = text.replace('assert(mvRel(mvA, mvB) == "', 'assert(mvRel(mvA, mvB) == "not-', 1)
+    assert wrong != text
+    tampered = tmp_path / "tampered.m2"
+    tampered.write_text(wrong)
+    assert not check_script(str(tampered), timeout=M2_TIMEOUT)[0]
