@@ -5,7 +5,8 @@ one M of eq. 50), and the paper's written forms (18), (19), (25), (26), (41), (4
 Cameras are exact rationals in the paper's frame, Π_1 = [I, 0], Π_i = [R_i, T_i] with Cayley rotations (eq. 15):
 
 - ``generic``: random R_i and T_i;
-- ``collinear``: the centres o_i = −R_iᵀT_i on one line through o_1 (Corollary 2's degenerate case);
+- ``collinear``: the centres o_i = −R_iᵀT_i (`mvrank.numeric.scenes.centre_of`) on one line through o_1
+  (Corollary 2's degenerate case);
 - ``coplanar``: the centres on one plane through o_1 (and, for m ≥ 4, not on one line);
 - ``coincident``: every T_i = 0 (one centre: the images are related by rotations only).
 
@@ -32,8 +33,9 @@ from typing import Any
 import flint
 
 from mvrank.geometry import Camera, cayley_rotation, hat, normalize_cameras
-from mvrank.linalg import cross, matmul, matvec, transpose
+from mvrank.linalg import cross, dot, matmul, matvec, transpose
 from mvrank.matrix import Pattern, RowLabel, m_l, n_l, n_p
+from mvrank.numeric.scenes import camera_at, rational
 from mvrank.symbolic.families import derive
 from mvrank.symbolic.ideals import Ideal, eliminate
 from mvrank.symbolic.minors import minors
@@ -77,25 +79,12 @@ class SymbolicCameras:
 # --- camera sets ----------------------------------------------------------------------------------------------
 
 
-def _q(rng: random.Random, bound: int = 3, den: int = 3) -> flint.fmpq:
-    d = rng.randint(1, den)
-    return flint.fmpq(rng.randint(-bound * d, bound * d), d)
-
-
-def _vec(rng: random.Random, nonzero: bool = True) -> list:
+def _vec(rng: random.Random) -> list:
+    """A nonzero vector of small rationals (`numeric.scenes.rational` with |p| ≤ 3q, q ≤ 3)."""
     while True:
-        v = [_q(rng) for _ in range(3)]
-        if not nonzero or any(c != 0 for c in v):
+        v = [rational(rng, 3, 3) for _ in range(3)]
+        if any(c != 0 for c in v):
             return v
-
-
-def _rotation(rng: random.Random) -> list:
-    return cayley_rotation([_q(rng, 2, 2) for _ in range(3)])
-
-
-def _at(R: list, centre: list) -> Camera:
-    """Π = [R, −R c]: the camera with rotation R and centre c."""
-    return Camera([list(r) for r in R], [-t for t in matvec(R, centre)])
 
 
 def cameras(kind: str, m: int, seed: int = 0) -> Any:
@@ -116,7 +105,7 @@ def cameras(kind: str, m: int, seed: int = 0) -> Any:
         d2 = _vec(rng)
     used: set = set()
     for i in range(2, m + 1):
-        R = _rotation(rng)
+        R = cayley_rotation([rational(rng, 2, 2) for _ in range(3)])
         if kind == "generic":
             out.append(Camera(R, _vec(rng)))
             continue
@@ -124,20 +113,15 @@ def cameras(kind: str, m: int, seed: int = 0) -> Any:
             out.append(Camera(R, [zero] * 3))
             continue
         while True:  # distinct centres, none at o_1
-            a = _q(rng)
-            b = zero if kind == "collinear" else (_q(rng) if i > 2 else zero)
+            a = rational(rng, 3, 3)
+            b = zero if kind == "collinear" else (rational(rng, 3, 3) if i > 2 else zero)
             c = [a * u + b * v for u, v in zip(d1, d2, strict=True)]
             key = tuple(c)
             if any(x != 0 for x in c) and key not in used and (kind != "coplanar" or i != 3 or b != 0):
                 used.add(key)
                 break
-        out.append(_at(R, c))
+        out.append(camera_at(R, c))
     return out
-
-
-def centre(cam: Camera) -> list:
-    """o = −R⁻¹T (the cameras here have rotations R, so R⁻¹ = Rᵀ)."""
-    return [-t for t in matvec(transpose(cam.R), cam.T)]
 
 
 # --- rings ------------------------------------------------------------------------------------------------------
@@ -161,9 +145,14 @@ def _const(ctx: Any, c: Any) -> Any:
     return ctx.from_dict({(0,) * ctx.nvars(): flint.fmpq(c)}) if c != 0 else ctx.from_dict({})
 
 
+def _const_cam(ctx: Any, cam: Camera) -> Camera:
+    """`cam` with every entry a constant of `ctx`."""
+    return Camera([[_const(ctx, a) for a in row] for row in cam.R], [_const(ctx, a) for a in cam.T])
+
+
 def _cams_in(ctx: Any, cams: Sequence[Camera]) -> list[list[list]]:
     """The 3×4 matrices Π_i with entries as constants of `ctx`."""
-    return [[[_const(ctx, a) for a in row] for row in cam.P] for cam in cams]
+    return [_const_cam(ctx, cam).P for cam in cams]
 
 
 def _images(ctx: Any, g: dict[str, Any], kinds: Sequence[str]) -> list[list]:
@@ -195,8 +184,7 @@ def multiview_ideal(cams: Sequence[Camera]) -> Ideal:
 
     def eqs(x, Pi, g):
         X = _pt(g)
-        return [x[i][r] - g[f"t{i + 1}"] * sum((Pi[i][r][k] * X[k] for k in range(4)), X[0] * 0)
-                for i in range(m) for r in range(3)]
+        return [x[i][r] - g[f"t{i + 1}"] * dot(Pi[i][r], X) for i in range(m) for r in range(3)]
 
     return _kernel([P] * m, cams, params, eqs, f"J (multiview ideal, {m} views)")
 
@@ -368,10 +356,6 @@ def n_p_minors(cams: Sequence[Camera], views: Sequence[int] | None = None) -> li
     return _all_minors(N, len(views) + 4)
 
 
-def _const_cam(ctx: Any, cam: Camera) -> Camera:
-    return Camera([[_const(ctx, a) for a in row] for row in cam.R], [_const(ctx, a) for a in cam.T])
-
-
 def focal_ideal(cams: Sequence[Camera], sizes: Sequence[int] = (2, 3, 4)) -> Ideal:
     """The ideal of the k-focals for every set of k views, k in `sizes` (maximal minors of each N_p)."""
     m = len(cams)
@@ -413,7 +397,7 @@ def _sub(A: list[list], B: list[list]) -> list[list]:
 
 def _bilinear(x1: list, xi: list, R: list, T: list) -> Any:
     """x_iᵀ T̂_i R_i x_1 (18)."""
-    return sum((a * b for a, b in zip(xi, matvec(matmul(hat(T), R), x1), strict=True)), xi[0] * 0)
+    return dot(xi, matvec(matmul(hat(T), R), x1))
 
 
 def _trilinear(x1: list, xi: list, xj: list, Ri: list, Ti: list, Rj: list, Tj: list) -> list[Any]:
@@ -468,9 +452,8 @@ def paper_line_forms(cams: Sequence[Camera] | SymbolicCameras) -> Ideal:
         (Ri, Ti), (Rj, Tj) = (cam[i].R, cam[i].T), (cam[j].R, cam[j].T)
         a = matmul([l[i]], matmul(Ri, H1))[0]  # l_iᵀ R_i l̂_1
         b = matmul([l[j]], matmul(Rj, H1))[0]  # l_jᵀ R_j l̂_1
-        polys.append(sum((p * q for p, q in zip(a, matvec(transpose(Rj), l[j]), strict=True)), a[0] * 0))  # (25)
-        lt_i = sum((p * q for p, q in zip(l[i], Ti, strict=True)), a[0] * 0)
-        lt_j = sum((p * q for p, q in zip(l[j], Tj, strict=True)), a[0] * 0)
+        polys.append(dot(a, matvec(transpose(Rj), l[j])))  # (25)
+        lt_i, lt_j = dot(l[i], Ti), dot(l[j], Tj)
         polys += [lt_j * a[k] - lt_i * b[k] for k in range(3)]  # (26)
     return _with(Ideal.from_flint(polys, ring, "(25) + (26) as written (2 ≤ i < j ≤ m)"), cams)
 
@@ -481,11 +464,6 @@ def paper_point_line_forms(cams: Sequence[Camera]) -> Ideal:
     ring = image_names([P] + [L] * (m - 1))
     ctx, g = _ring(ring)
     f = _images(ctx, g, [P] + [L] * (m - 1))
-    zero = f[0][0] * 0
-
-    def dot(u, v):
-        return sum((p * q for p, q in zip(u, v, strict=True)), zero)
-
     polys = []
     for i, j in combinations(range(1, m), 2):
         (Ri, Ti), (Rj, Tj) = _rt(ctx, cams[i]), _rt(ctx, cams[j])
@@ -504,7 +482,7 @@ def paper_homography_forms(cams: Sequence[Camera], plane: Sequence[Any]) -> Idea
     polys = []
     for i in range(1, m):
         R, T = _rt(ctx, cams[i])
-        s = sum((p * q for p, q in zip(pi1, x[0], strict=True)), x[0][0] * 0)
+        s = dot(pi1, x[0])
         v = [T[r] * s - matvec(R, x[0])[r] * pi2 for r in range(3)]
         polys += matvec(hat(x[i]), v)
     return Ideal.from_flint(polys, ring, "(45) as written (i = 2 … m)")
@@ -523,7 +501,7 @@ def norm(ring: Sequence[str], base: str, params: Sequence[str] = ()) -> Ideal:
     """⟨baseᵀbase⟩ = ⟨b_1² + b_2² + b_3²⟩: positive over ℝ for a nonzero vector, not in a polynomial ring."""
     _, g = _ring(ring)
     v = _vector(g, base)
-    return Ideal.from_flint([sum((c * c for c in v), v[0] * 0)], ring, f"⟨{base}ᵀ{base}⟩").with_params(params)
+    return Ideal.from_flint([dot(v, v)], ring, f"⟨{base}ᵀ{base}⟩").with_params(params)
 
 
 # --- rings of symbolic or exact cameras --------------------------------------------------------------------------

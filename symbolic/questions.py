@@ -48,7 +48,7 @@ from mvrank.symbolic.ideals import (
     minimal_generators,
     saturate,
 )
-from mvrank.symbolic.structure import structure
+from mvrank.symbolic.structure import group_of, structure
 from mvrank.symbolic.symbols import camera_values
 
 P, L = "point", "line"
@@ -202,7 +202,7 @@ def _lines_multiview(cams, ans, rng) -> None:
 def _multidegree(g: dict, ring: Sequence[str]) -> tuple[tuple[str, int], ...]:
     groups: dict[str, list[int]] = {}
     for k, n in enumerate(ring):
-        groups.setdefault(n.split("_")[0], []).append(k)
+        groups.setdefault(group_of(n), []).append(k)
     degs = {}
     for name, idx in groups.items():
         ds = {sum(e[k] for k in idx) for e in g}
