@@ -13,9 +13,11 @@ from fractions import Fraction
 
 import flint
 import pytest
+from varieties import rq, value, variety_point, world_point
 
 from mvrank.cli import main
-from mvrank.linalg import cross, matvec
+from mvrank.linalg import cross
+from mvrank.numeric.scenes import centre_of
 from mvrank.symbolic import ideals_command
 from mvrank.symbolic import multiview as mv
 from mvrank.symbolic.ideals import (
@@ -187,14 +189,14 @@ def test_compare_names_every_relation_with_witnesses():
 
 def test_camera_sets_have_their_geometry():
     for m in (3, 4, 5):
-        col = [mv.centre(c) for c in mv.cameras("collinear", m, 1)]
+        col = [centre_of(c) for c in mv.cameras("collinear", m, 1)]
         assert all(all(v == 0 for v in cross(col[1], c)) for c in col[2:])
-        cop = [mv.centre(c) for c in mv.cameras("coplanar", m, 1)]
+        cop = [centre_of(c) for c in mv.cameras("coplanar", m, 1)]
         n = cross(cop[1], cop[2])
         assert any(v != 0 for v in n)  # not collinear
         assert all(sum(a * b for a, b in zip(n, c, strict=True)) == 0 for c in cop[3:])
         assert all(all(t == 0 for t in c.T) for c in mv.cameras("coincident", m, 1))
-        gen = [mv.centre(c) for c in mv.cameras("generic", m, 1)]
+        gen = [centre_of(c) for c in mv.cameras("generic", m, 1)]
         assert any(v != 0 for v in cross(gen[1], gen[2]))
     assert mv.cameras("generic", 4, 7) == mv.cameras("generic", 4, 7)
     assert mv.cameras("generic", 4, 7) != mv.cameras("generic", 4, 8)
@@ -203,50 +205,9 @@ def test_camera_sets_have_their_geometry():
     assert ideals_command.CAMERA_SETS == mv.CAMERA_SETS
 
 
-def _value(g: dict, ring: tuple, point: dict) -> flint.fmpq:
-    total = flint.fmpq(0)
-    for e, c in g.items():
-        term = flint.fmpq(c.numerator, c.denominator)
-        for k, a in enumerate(e):
-            if a:
-                term *= point[ring[k]] ** a
-        total += term
-    return total
-
-
-def _rq(rng):
-    return flint.fmpq(rng.randint(-9, 9), rng.randint(1, 5))
-
-
-def _point(rng):
-    return [_rq(rng) for _ in range(3)] + [flint.fmpq(1)]
-
-
-def _assign(values: dict, base: str, v):
-    for c in range(3):
-        values[f"{base}_{c + 1}"] = v[c]
-
-
 def configurations(kind: str, cams, rng):
     """Exact images of a random configuration for each vanishing ideal (not through the elimination)."""
-    m = len(cams)
-    values: dict = {}
-    X, Y = _point(rng), _point(rng)
-    if kind == "points":
-        for i, c in enumerate(cams, start=1):
-            _assign(values, f"x{i}", matvec(c.P, X))
-    elif kind == "lines":
-        for i, c in enumerate(cams, start=1):
-            _assign(values, f"l{i}", cross(matvec(c.P, X), matvec(c.P, Y)))
-    elif kind == "line-point":
-        _assign(values, "l1", cross(matvec(cams[0].P, X), [_rq(rng) for _ in range(3)]))
-        for i in range(2, m + 1):
-            _assign(values, f"x{i}", matvec(cams[i - 1].P, X))
-    elif kind == "point-line":
-        _assign(values, "x1", matvec(cams[0].P, X))
-        for i in range(2, m + 1):
-            _assign(values, f"l{i}", cross(matvec(cams[i - 1].P, X), [_rq(rng) for _ in range(3)]))
-    return values
+    return variety_point(kind, cams, world_point(rng), world_point(rng), rng)
 
 
 @needs_singular
@@ -261,10 +222,10 @@ def test_vanishing_ideals_vanish_on_exact_configurations(m, cameras):
         assert J.gens, kind
         for _ in range(3):
             point = configurations(kind, cams, rng)
-            assert all(_value(g, J.ring, point) == 0 for g in J.gens), kind
+            assert all(value(g, J.ring, point) == 0 for g in J.gens), kind
         # and not on random (non-corresponding) images: the ideal is not zero on everything
-        noise = {n: _rq(rng) for n in J.ring}
-        assert any(_value(g, J.ring, noise) != 0 for g in J.gens), kind
+        noise = {n: rq(rng) for n in J.ring}
+        assert any(value(g, J.ring, noise) != 0 for g in J.gens), kind
 
 
 @needs_singular
@@ -272,21 +233,15 @@ def test_planar_ideal_vanishes_on_images_of_plane_points():
     cams = mv.cameras("generic", 3, 4)
     pi = [flint.fmpq(2), flint.fmpq(-1), flint.fmpq(1, 2), flint.fmpq(3)]
     J = mv.planar_multiview_ideal(cams, pi)
-    B = mv.plane_basis(pi)
     rng = random.Random(5)
     for _ in range(3):
-        X = matvec(B, [_rq(rng) for _ in range(3)])
-        assert sum(a * b for a, b in zip(pi, X, strict=True)) == 0
-        point: dict = {}
-        for i, c in enumerate(cams, start=1):
-            _assign(point, f"x{i}", matvec(c.P, X))
-        assert all(_value(g, J.ring, point) == 0 for g in J.gens)
-    off = _point(rng)  # a point off the plane: some generator does not vanish
-    point = {}
-    for i, c in enumerate(cams, start=1):
-        _assign(point, f"x{i}", matvec(c.P, off))
+        X = world_point(rng, plane=pi)
+        point = variety_point("points", cams, X, X, rng)
+        assert all(value(g, J.ring, point) == 0 for g in J.gens)
+    off = world_point(rng)  # a point off the plane: some generator does not vanish
+    point = variety_point("points", cams, off, off, rng)
     assert sum(a * b for a, b in zip(pi, off, strict=True)) != 0
-    assert any(_value(g, J.ring, point) != 0 for g in J.gens)
+    assert any(value(g, J.ring, point) != 0 for g in J.gens)
 
 
 def test_written_forms_and_minors_vanish_on_corresponding_images():
@@ -295,20 +250,20 @@ def test_written_forms_and_minors_vanish_on_corresponding_images():
     point = configurations("points", cams, rng)
     for I in (mv.paper_point_forms(cams), mv.pairs_and_triples_forms(cams), mv.point_minors(cams),
               mv.focal_ideal(cams), mv.n_p_ideal(cams)):
-        assert I.gens and all(_value(g, I.ring, point) == 0 for g in I.gens), I.label
+        assert I.gens and all(value(g, I.ring, point) == 0 for g in I.gens), I.label
     lines = configurations("lines", cams, rng)
     for I in (mv.paper_line_forms(cams), mv.line_minors(cams), mv.n_l_ideal(cams)):
-        assert I.gens and all(_value(g, I.ring, lines) == 0 for g in I.gens), I.label
+        assert I.gens and all(value(g, I.ring, lines) == 0 for g in I.gens), I.label
     pl = configurations("point-line", cams, rng)
     for I in (mv.paper_point_line_forms(cams), mv.point_line_minors(cams)):
-        assert I.gens and all(_value(g, I.ring, pl) == 0 for g in I.gens), I.label
+        assert I.gens and all(value(g, I.ring, pl) == 0 for g in I.gens), I.label
     lp = configurations("line-point", cams, rng)
     I = mv.inclusion_minors(cams)
-    assert I.gens and all(_value(g, I.ring, lp) == 0 for g in I.gens)
+    assert I.gens and all(value(g, I.ring, lp) == 0 for g in I.gens)
     # mismatched images: the epipolar constraints do not all vanish
     wrong = dict(point)
     wrong["x2_1"] += 1
-    assert any(_value(g, mv.paper_point_forms(cams).ring, wrong) != 0 for g in mv.paper_point_forms(cams).gens)
+    assert any(value(g, mv.paper_point_forms(cams).ring, wrong) != 0 for g in mv.paper_point_forms(cams).gens)
 
 
 # --- questions and the command -------------------------------------------------------------------------------------

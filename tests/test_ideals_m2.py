@@ -29,6 +29,7 @@ from typing import Any
 
 import flint
 import pytest
+from varieties import rq, value, variety_point, world_point
 
 from mvrank.symbolic import multiview as mv
 from mvrank.symbolic.ideals import Comparison, Ideal, Relation, Saturation
@@ -139,59 +140,20 @@ def test_macaulay2_agrees_with_singular(jobs, case: Case) -> None:
 # --- witnesses, checked without a CAS --------------------------------------------------------------------------
 
 
-def _fraction(q: Any) -> Fraction:
-    return Fraction(int(q.p), int(q.q)) if hasattr(q, "p") else Fraction(q)
+# the variety whose vanishing ideal is the right side of a role (`varieties.KINDS`; J_π: points of the plane)
+_KIND = {" vs J": "points", " vs J_π": "points", " vs J_l": "lines", " vs J_lp": "line-point", " vs J_pl": "point-line"}
 
 
-def _evaluate(terms: dict, values: list[Fraction]) -> Fraction:
-    total = Fraction(0)
-    for exps, c in terms.items():
-        term = Fraction(c)
-        for v, e in zip(values, exps, strict=True):
-            if e:
-                term *= v ** e
-        total += term
-    return total
+def _kind(role: str) -> str:
+    return next(k for suffix, k in _KIND.items() if role.endswith(suffix))
 
 
-def _project(cam, X: list[Fraction]) -> list[Fraction]:
-    return [sum((_fraction(a) * x for a, x in zip(row, X, strict=True)), Fraction(0)) for row in cam.P]
-
-
-def _cross(u: list[Fraction], v: list[Fraction]) -> list[Fraction]:
-    return [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
-
-
-def _image_point(ring: tuple[str, ...], cams: list, X: list[Fraction], role: str = " vs J", rng=None,
-                 Y: list[Fraction] | None = None) -> list[Fraction]:
-    """Exact values, in the order of `ring`, of a point of the variety whose vanishing ideal is the right side of
-    `role`: images x_i = Π_iX (J, J_π), coimages (Π_iX) × (Π_iY) (J_l), a line through Π_1X with the images Π_iX
-    (J_lp), or Π_1X with lines through the Π_iX (J_pl)."""
-    values = {}
-    for i, cam in enumerate(cams, start=1):
-        x = _project(cam, X)
-        if role.endswith(" vs J_l"):
-            f, base = _cross(x, _project(cam, Y)), "l"
-        elif (role.endswith(" vs J_lp") and i == 1) or (role.endswith(" vs J_pl") and i > 1):
-            f, base = _cross(x, [_random_rational(rng) for _ in range(3)]), "l"
-        else:
-            f, base = x, "x"
-        for c in range(3):
-            values[f"{base}{i}_{c + 1}"] = f[c]
-    return [values[n] for n in ring]
-
-
-def _world_point(rng: random.Random, role: str, facts: dict) -> list[Fraction]:
+def _world_point(rng: random.Random, role: str, facts: dict) -> list:
     """A random rational point of P³ (finite or at infinity); on the plane of the answer for J_π."""
     if role.endswith(" vs J_π"):
-        B = mv.plane_basis([flint.fmpq(Fraction(c).numerator, Fraction(c).denominator) for c in facts["plane"]])
-        s = [_random_rational(rng) for _ in range(3)]
-        return [sum((_fraction(b) * t for b, t in zip(row, s, strict=True)), Fraction(0)) for row in B]
-    return [_random_rational(rng) for _ in range(3)] + [Fraction(rng.choice([0, 1, 1, 1]))]
-
-
-def _random_rational(rng: random.Random) -> Fraction:
-    return Fraction(rng.randint(-9, 9), rng.randint(1, 5))
+        return world_point(rng, plane=[flint.fmpq(Fraction(c).numerator, Fraction(c).denominator)
+                                       for c in facts["plane"]])
+    return world_point(rng, at_infinity=rng.choice([True, False, False, False]))
 
 
 WITNESS_CASES = [c for c in CASES if any(role.endswith(VANISHING) for role in _ROLES.get(c[2], ()))]
@@ -212,10 +174,10 @@ def test_witness_vanishes_on_the_images(jobs, case: Case) -> None:
         ring = cmp.left.ring
         for _ in range(6):  # exact points of the variety (random rational points, finite and at infinity)
             X, Y = _world_point(rng, role, res["answer"].facts), _world_point(rng, role, res["answer"].facts)
-            point = _image_point(ring, cams, X, role, rng, Y)
-            assert _evaluate(w, point) == 0, f"{case} {role!r}: witness ≠ 0 on the variety, X = {X}"
+            point = variety_point(_kind(role), cams, X, Y, rng)
+            assert value(w, ring, point) == 0, f"{case} {role!r}: witness ≠ 0 on the variety, X = {X}"
         # not identically zero: nonzero somewhere in (Q³)^m (a random point, almost surely off the variety)
-        assert any(_evaluate(w, [_random_rational(rng) for _ in ring]) != 0 for _ in range(10))
+        assert any(value(w, ring, {n: rq(rng) for n in ring}) != 0 for _ in range(10))
         assert res["m2"][role]["members"] == [False], f"{case} {role!r}: Macaulay2 puts the witness in the left ideal"
         checked += 1
     if not checked:
