@@ -25,11 +25,14 @@ from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from itertools import islice
 from pathlib import Path
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 from mvrank.errors import InputError, MvrankError
 from mvrank.numeric.verdict import rank_verdict
 from mvrank.scene import MAX_FILE_BYTES, Scene, load_scene, parse_scene
+
+if TYPE_CHECKING:
+    from mvrank.numeric.measured import NoiseModel
 
 Form = Literal["json", "jsonl", "table"]
 JSON_LINES = ".jsonl"
@@ -37,14 +40,20 @@ CHUNK = 32  # sources per task handed to a worker: large enough to amortise the 
 AHEAD = 4  # tasks in flight per worker
 
 
-def check_scene(scene: Scene, dps: int | None = None, force_float: bool = False) -> dict[str, Any]:
+def check_scene(scene: Scene, dps: int | None = None, force_float: bool = False,
+                noise: NoiseModel | None = None) -> dict[str, Any]:
     """The report of ``mvrank check`` for one scene (a JSON-ready dict).
 
     Exact scenes are decided exactly, or with certified ball arithmetic at `dps` digits, or (`force_float`)
-    in float64; scenes holding floats always get the float64 verdict of the tolerance model.
+    in float64; scenes holding floats get the float64 verdict of the tolerance model, or with `noise` (a
+    `mvrank.numeric.measured.NoiseModel`) the verdict of the stated image noise (``--noise-px``).
     """
     notes = []
     scale = None
+    if noise is not None and not scene.exact:
+        return _noise_report(scene, noise)
+    if noise is not None:
+        notes.append("--noise-px ignored: the scene's numbers are exact, so its rank is decided exactly")
     if scene.exact and not force_float:
         precision: str | int = "exact" if dps is None else dps
         M = scene.matrix()
@@ -63,6 +72,28 @@ def check_scene(scene: Scene, dps: int | None = None, force_float: bool = False)
         report["ground_truth_mismatches"] = scene.ground_truth_mismatches()
     if scene.expect:
         got = {"rank": verdict.rank, "verdict": verdict.verdict}
+        report["expected"] = scene.expect
+        report["as_expected"] = all(got[k] == v for k, v in scene.expect.items())
+    return report
+
+
+def _noise_report(scene: Scene, noise: NoiseModel) -> dict[str, Any]:
+    """The report of a float scene under a stated image noise (`mvrank.numeric.measured`): rank is the upper
+    bound when the verdict holds, the bound + 1 when it is violated (the data exclude rank ≤ bound at level α),
+    null when undecided."""
+    from mvrank.numeric import measured
+    from mvrank.theorem import instance_equation, instance_name, theorem_case
+
+    result = measured.fit([measured.track_of_scene(scene)], noise)[0]
+    pattern = scene.pattern
+    case = theorem_case(pattern)
+    rank = {"holds": case.upper, "violated": case.upper + 1}.get(result.verdict)
+    report = {"scene": scene.name, "instance": instance_name(pattern), "equation": instance_equation(pattern),
+              "case": case.equation, "shape": list(pattern.shape()), "rank": rank,
+              "bounds": [case.lower, case.upper], "verdict": result.verdict, "exact": False,
+              "evidence": result.to_json(), "reading": result.reason}
+    if scene.expect:
+        got = {"rank": rank, "verdict": result.verdict}
         report["expected"] = scene.expect
         report["as_expected"] = all(got[k] == v for k, v in scene.expect.items())
     return report
@@ -154,6 +185,7 @@ class Options:
     force_float: bool = False
     form: Form = "table"
     width: int = 4
+    noise: NoiseModel | None = None
 
 
 @dataclass(frozen=True)
@@ -172,7 +204,7 @@ def check_source(src: Source, opts: Options) -> Outcome:
         return Outcome(None, f"{label}: {src.error}", None)
     try:
         scene = load_scene(src.path) if src.text is None else parse_scene(src.text, field="line")
-        report = check_scene(scene, opts.dps, opts.force_float)
+        report = check_scene(scene, opts.dps, opts.force_float, opts.noise)
     except InputError as exc:
         return Outcome(None, f"{label}: {exc}", None)
     except MvrankError as exc:  # e.g. float64 overflow in M: bad data, reported like bad input

@@ -39,7 +39,21 @@ def _cmd_check(args: argparse.Namespace) -> int:
     files = checking.scene_files(args.scenes)
     one = len(files) == 1 and files[0].error is None and not files[0].path.endswith(checking.JSON_LINES)
     form: checking.Form = ("json" if one else "jsonl") if args.json else "table"
-    opts = checking.Options(args.dps, args.float, form, checking.label_width(files))
+    noise = None
+    if args.noise_px is not None or args.alpha is not None or args.detect_px is not None:
+        from mvrank.numeric.measured import DEFAULT_ALPHA, NoiseModel
+
+        if args.noise_px is None:
+            print("mvrank check: --alpha and --detect-px go with --noise-px S (the image noise in pixels)",
+                  file=sys.stderr)
+            return 2
+        try:
+            noise = NoiseModel(args.noise_px, DEFAULT_ALPHA if args.alpha is None else args.alpha, args.detect_px)
+        except ValueError as exc:  # "noise_px: expected …" → "--noise-px: expected …"
+            name, what = str(exc).split(": ", 1)
+            print(f"mvrank check: --{name.replace('_', '-')}: {what}", file=sys.stderr)
+            return 2
+    opts = checking.Options(args.dps, args.float, form, checking.label_width(files), noise)
     outcomes = checking.run(checking.sources(files), opts, args.workers)
     bad = mismatched = written = 0
     with _report(args.out) as out, _progress(outcomes, None if any(
@@ -230,6 +244,16 @@ def parser() -> argparse.ArgumentParser:
     prec.add_argument("--float", action="store_true",
                       help="decide in float64 with the tolerance model even for exact scenes (inputs rounded "
                            "to float64, as another implementation would hold them)")
+    prec.add_argument("--noise-px", type=float, metavar="S",
+                      help="judge float scenes by a stated image noise: S pixels (std of each coordinate of a corner "
+                           "or segment endpoint; 1 is a good start); holds / violated / undecided from the "
+                           "pixel residual of the best rank-deficient fit and its chi-square law "
+                           "(mvrank.numeric.measured)")
+    c.add_argument("--alpha", type=float, metavar="A",
+                   help="with --noise-px: the false-alarm level (default 0.001)")
+    c.add_argument("--detect-px", type=float, metavar="D",
+                   help="with --noise-px: 'holds' needs any single mismatch of D pixels to be seen with "
+                        "probability 0.8, else 'undecided' (default 30 x S)")
     c.add_argument("--workers", type=int, default=1, metavar="W",
                    help="check in W processes (default 1); the output is the same for every W")
     c.add_argument("--out", metavar="FILE", help="write the report to FILE (atomically) instead of standard output")
@@ -272,9 +296,12 @@ def parser() -> argparse.ArgumentParser:
                    help="refuse requests whose estimated size exceeds N terms (default 2e7)")
     d.set_defaults(run=_cmd_derive)
 
+    from mvrank import import_command, tracks_command  # light: argparse only; numpy when they run
     from mvrank.symbolic import ideals_command  # light: argparse only; Singular is found when it runs
 
     ideals_command.add_parser(sub)
+    import_command.add_parser(sub)
+    tracks_command.add_parser(sub)
 
     w = sub.add_parser("sweep", help="check a claim on many generated scenes",
                        description="Check a statement of the paper (theorem-1, lemma-1 … lemma-4, corollary-2, "

@@ -3,7 +3,9 @@
 The way through: file → `load_scene` → `Scene` → `Scene.matrix()` (eq. 50) → verdict → report.
 
 A scene holds m cameras (each as ``{R, T}``, a general ``{P}`` or ``{cayley, T}``), per view the image
-points x and line coimages l by name, the pattern (``D1`` is ``"point:NAME"`` or ``"line:NAME"`` of
+points x and line coimages l by name (optionally a line's measured endpoints, ``segments``, and the matrix taking
+the view's image coordinates to pixels, ``pixels``: what the noise model of `mvrank.numeric.measured` needs), the
+pattern (``D1`` is ``"point:NAME"`` or ``"line:NAME"`` of
 view 1; ``rows[k]`` lists the features of view k+2 stacked into D_{k+2}^⊥; ``[]`` omits the view, as for
 an occlusion, Remark 2), an optional plane π (eq. 53), optional ground truth by feature name and an
 optional expected result. Cameras are brought to the frame Π₁ = [I, 0] (eq. 15); the plane and the
@@ -54,6 +56,10 @@ class Scene:
     ground_truth_lines: dict[str, Line3] = field(default_factory=dict)
     views: list[dict[str, dict[str, Vector]]] = field(default_factory=list)
     expect: dict[str, Any] = field(default_factory=dict)
+    segments: list[dict[str, tuple[Vector, Vector]]] = field(default_factory=list)  # per view: line name → endpoints
+    pixels: list[Matrix | None] = field(default_factory=list)  # per view: image coordinates → pixels (None: identity)
+    d1_name: str = ""  # the names of the pattern's features: D_1's, and each stack's (for the noise model)
+    row_names: list[list[str]] = field(default_factory=list)
 
     @property
     def m(self) -> int:
@@ -272,6 +278,12 @@ def _has_float(value: Any) -> bool:
     return False
 
 
+def _zero_point(X: Sequence[Any]) -> str | None:
+    """The message for a zero point: only a homogeneous [X, Y, Z, W] can be the zero vector ([0, 0, 0] is the
+    origin)."""
+    return "not a point (the homogeneous zero vector)" if len(X) == 4 else None
+
+
 def _homogeneous(X: Vector) -> Vector:
     return X if len(X) == 4 else [*X, X[0] ** 0 if not isinstance(X[0], float) else 1.0]
 
@@ -323,15 +335,17 @@ def _build(obj: dict[str, Any], any_float: bool) -> Scene:
                                        else "a coimage l must be nonzero (eq. 9)")
                    for name, vec in view.get(kind, {}).items()}
             for kind in ("points", "lines")})
+    segments = [_segments(reader, view, views[i], i) for i, view in enumerate(obj["views"])]
+    pixels = [_pixels(reader, view, i) for i, view in enumerate(obj["views"])]
     plane = None
     if "plane" in obj:
         plane = reader.vector(obj["plane"], "plane", nonzero="a plane π must be nonzero (eq. 42)")
     gt = obj.get("ground_truth", {})
-    gt_points = {n: _homogeneous(reader.vector(X, f"ground_truth.points.{n}", nonzero="not a point"))
+    gt_points = {n: _homogeneous(reader.vector(X, f"ground_truth.points.{n}", nonzero=_zero_point(X)))
                  for n, X in gt.get("points", {}).items()}
     gt_lines = {}
     for n, pair in gt.get("lines", {}).items():
-        A, B = (_homogeneous(reader.vector(X, f"ground_truth.lines.{n}[{k}]", nonzero="not a point"))
+        A, B = (_homogeneous(reader.vector(X, f"ground_truth.lines.{n}[{k}]", nonzero=_zero_point(X)))
                 for k, X in enumerate(pair))
         gt_lines[n] = Line3(A, B)
 
@@ -354,6 +368,7 @@ def _build(obj: dict[str, Any], any_float: bool) -> Scene:
 
     d1 = _feature(views, obj["pattern"]["D1"], 0, "pattern.D1")
     rows = []
+    row_names = [[ref.split(":", 1)[1] for ref in refs] for refs in rows_json]
     for k, refs in enumerate(rows_json):
         seen = set()
         group = []
@@ -368,7 +383,46 @@ def _build(obj: dict[str, Any], any_float: bool) -> Scene:
         raise InputError("pattern.rows", "every view 2..m is omitted, so M would have no rows")
     return Scene(name=obj.get("name", ""), exact=not reader.inexact, cameras=normalized, frame=frame, d1=d1,
                  rows=rows, plane=plane, ground_truth_points=gt_points, ground_truth_lines=gt_lines,
-                 views=views, expect=obj.get("expect", {}))
+                 views=views, expect=obj.get("expect", {}), segments=segments, pixels=pixels,
+                 d1_name=obj["pattern"]["D1"].split(":", 1)[1], row_names=row_names)
+
+
+def _segments(reader: _Reader, view: dict[str, Any], features: dict[str, dict[str, Vector]], i: int
+              ) -> dict[str, tuple[Vector, Vector]]:
+    """The measured endpoints of view i's lines: each names a line of the view, the two endpoints differ, and
+    the coimage is their cross product up to scale (exactly for exact data, to 1e-9 in angle for floats)."""
+    out = {}
+    for name, ends in view.get("segments", {}).items():
+        path = f"views[{i}].segments.{name}"
+        if name not in features["lines"]:
+            raise InputError(path, f"the view has no line {name!r} (views[{i}].lines) for these endpoints")
+        e0, e1 = ([*reader.vector(e, f"{path}[{k}]"), reader.number(1, path)] for k, e in enumerate(ends))
+        through = cross(e0, e1)
+        if all(c == 0 for c in through):
+            raise InputError(path, "the two endpoints coincide, so they do not span a line")
+        if not _parallel(features["lines"][name], through, reader.inexact):
+            raise InputError(path, f"the endpoints do not lie on the coimage views[{i}].lines.{name}: the coimage "
+                                   "must be the cross product of the homogeneous endpoints, up to scale")
+        out[name] = (e0, e1)
+    return out
+
+
+def _parallel(a: Vector, b: Vector, inexact: bool) -> bool:
+    c = cross(a, b)
+    if not inexact:
+        return all(x == 0 for x in c)
+    size = math.sqrt(dot(a, a)) * math.sqrt(dot(b, b))
+    return math.sqrt(dot(c, c)) <= 1e-9 * size
+
+
+def _pixels(reader: _Reader, view: dict[str, Any], i: int) -> Matrix | None:
+    if "pixels" not in view:
+        return None
+    A = reader.matrix(view["pixels"], f"views[{i}].pixels")
+    if _singular(A, reader.inexact):
+        raise InputError(f"views[{i}].pixels", "singular matrix; the map from image coordinates to pixels must be "
+                                               "invertible")
+    return A
 
 
 def _singular(R: Matrix, inexact: bool) -> bool:

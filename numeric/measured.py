@@ -1,0 +1,454 @@
+"""Verdicts on measured images: do these features correspond, within a stated image noise? (Remark 2)
+
+On exact data the rank of M decides (Theorem 1). On measured images every M has full rank, and its singular
+values depend on the image coordinates and on the world frame; they say nothing in pixels. So the test asks the
+question in pixels: **how far must the measured features move for the rank condition to hold exactly?**
+
+Rank deficiency of M has a geometric reading (M = W·B: the rows of M are the planes D_i^⊥Π_i through the
+features, restricted by B = diag(D_1, 1) to the preimage of view 1's feature):
+
+- D_1 = x_1, any rows (case 52), and D_1 = l̂_1 with a point row (case 51): rank(M) ≤ bound iff one point X
+  (on the ray of x_1, or in the preimage plane of l_1) lies on every plane: each corner x_i is the image of X,
+  and each line passes through the image of X;
+- D_1 = l̂_1 with line rows only (case 52): iff one line L lies on every plane: each line is the image of L.
+
+The **best rank-deficient fit** minimises the sum of squared pixel distances between the measurements and such
+features: for a corner, its offset from the image of X (two components); for a segment (endpoints e_0, e_1) of a
+line through the image of X, the distances of e_0 and e_1 to the best line through that image (two components,
+one angle fitted); for a segment of the image of L, the distances of e_0 and e_1 to it (two components). The fit
+starts from the kernel of M (Comment 1: [λ_1, 1]ᵀ gives the depth, X = (λ_1x_1, 1); for D_1 = l̂_1 the kernel
+beyond [l_1, 0] gives the point, or two points of L) and is refined by Levenberg–Marquardt over all tracks of
+the same shape at once (Jacobians by complex-step differentiation, exact to rounding).
+
+**Noise model** (`NoiseModel`): every pixel coordinate of a corner and of a segment endpoint carries independent
+Gaussian error of standard deviation σ = `noise_px`. Then the minimum divided by σ² follows, to first order, the
+χ² law with n − p degrees of freedom (n measured components, p fitted parameters: 3 for X plus one angle per
+segment, 4 for L). The verdict:
+
+- `violated`: the statistic exceeds the upper-α quantile (α = `alpha`, the false-alarm level: a true track is
+  called violated with probability α when the model is right);
+- `holds`: it does not, and the geometry could have seen a mismatch: in every observation a displacement of
+  `detect_px` pixels or more (in any direction the hypothesis does not absorb) would raise the statistic above
+  the threshold with probability ≥ `power` (the minimal detectable bias of Baarda's reliability theory,
+  σ·√(λ₀/ρ), ρ the redundancy of that observation's block of I − J(JᵀJ)⁻¹Jᵀ);
+- `undecided`: it does not, and some observation's minimal detectable bias exceeds `detect_px` — near-degenerate
+  geometry (a point near an epipole, lines whose planes meet at small angles, zero degrees of freedom), or a fit
+  that did not converge. The evidence names the observation and its bias.
+
+The statistic is a sum of squared pixel distances, so the verdict is the same in any image coordinates (given
+the map to pixels, the scene's ``views[i].pixels``) and in any world frame (projective changes of frame move X
+and the cameras together): up to rounding, and the tests check it to the last track.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import numpy as np
+
+from mvrank.errors import InputError
+from mvrank.numeric import chisquare
+
+DEFAULT_NOISE_PX = 1.0
+DEFAULT_ALPHA = 1e-3
+DETECT_FACTOR = 30.0  # the default detect_px is this many noise_px
+DEFAULT_POWER = 0.8
+MAX_ITERATIONS = 200
+STEP = 1e-20  # the complex step
+
+Hypothesis = Literal["point", "line"]
+
+
+@dataclass(frozen=True)
+class NoiseModel:
+    """The stated image noise and the test's levels (see the module docstring)."""
+
+    noise_px: float = DEFAULT_NOISE_PX
+    alpha: float = DEFAULT_ALPHA
+    detect_px: float | None = None  # None: DETECT_FACTOR × noise_px
+    power: float = DEFAULT_POWER
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.noise_px) and self.noise_px > 0):
+            raise ValueError(f"noise_px: expected a positive number of pixels, got {self.noise_px!r}")
+        if not 0 < self.alpha < 1:
+            raise ValueError(f"alpha: expected a false-alarm level in (0, 1), got {self.alpha!r}")
+        if self.detect_px is not None and not (math.isfinite(self.detect_px) and self.detect_px > 0):
+            raise ValueError(f"detect_px: expected a positive number of pixels, got {self.detect_px!r}")
+        if not 0 < self.power < 1:
+            raise ValueError(f"power: expected a probability in (0, 1), got {self.power!r}")
+
+    @property
+    def detect(self) -> float:
+        return DETECT_FACTOR * self.noise_px if self.detect_px is None else self.detect_px
+
+    def to_json(self) -> dict[str, float]:
+        return {"noise_px": self.noise_px, "alpha": self.alpha, "detect_px": self.detect, "power": self.power}
+
+
+@dataclass
+class Track:
+    """One set of measured features under one hypothesis, ready for the fit.
+
+    `cameras[k]` is the pixel camera (3×4, the map to pixels times Π_i) of observation k, `kinds[k]` is
+    ``"corner"`` or ``"segment"``, `data[k]` holds a corner in row 0 or a segment's endpoints in rows 0 and 1
+    (pixels), `views[k]` the scene view (0-based) of observation k, `start` the fit's start from the kernel of M
+    (a 4-vector X, or two 4-vectors spanning L) in the cameras' frame.
+    """
+
+    hypothesis: Hypothesis
+    cameras: np.ndarray
+    kinds: tuple[str, ...]
+    data: np.ndarray
+    views: tuple[int, ...]
+    start: np.ndarray
+    label: str = ""
+
+
+@dataclass
+class Result:
+    """The verdict on one track and its evidence."""
+
+    verdict: str
+    statistic: float
+    dof: int
+    threshold: float
+    log10_p: float
+    rms_px: float
+    max_px: float
+    detectable_px: list[float]
+    weakest: int | None  # the observation with the largest minimal detectable bias
+    iterations: int
+    converged: bool
+    estimate: list[list[float]]
+    reason: str
+    views: tuple[int, ...] = ()
+    kinds: tuple[str, ...] = ()
+    model: NoiseModel = field(default_factory=NoiseModel)
+
+    @property
+    def p_value(self) -> float:
+        return 10.0 ** self.log10_p
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "method": "noise-model",
+            "precision": "float",
+            **self.model.to_json(),
+            "statistic": _round(self.statistic),
+            "dof": self.dof,
+            "threshold": _round(self.threshold),
+            "log10_p": _round(self.log10_p),
+            "rms_px": _round(self.rms_px),
+            "max_px": _round(self.max_px),
+            "detectable_px": [_round(b) for b in self.detectable_px],
+            "observations": [{"view": v, "kind": k} for v, k in zip(self.views, self.kinds, strict=True)],
+            "weakest_observation": self.weakest,
+            "iterations": self.iterations,
+            "converged": self.converged,
+            "estimate": [[_round(c) for c in row] for row in self.estimate],
+            "reason": self.reason,
+        }
+
+
+def _round(x: float) -> float | None:
+    """Floats in reports: 12 significant digits (the last bits depend on the BLAS), None for infinity."""
+    if not math.isfinite(x):
+        return None
+    return float(f"{x:.12g}")
+
+
+# --- from a scene -------------------------------------------------------------------------------------------
+
+
+def track_of_scene(scene: Any) -> Track:
+    """The `Track` of a `mvrank.scene.Scene`: pixel cameras, measurements in pixels, the start from M's kernel.
+
+    Raises `InputError` naming the field when the noise model cannot be stated: a line without measured
+    endpoints (``views[i].segments``), or a plane row (53), which the model does not cover.
+    """
+    from mvrank.numeric.floatrank import float_matrix
+
+    if scene.plane is not None:
+        raise InputError("plane", "the noise model does not cover the plane row (53); check this scene without "
+                                  "--noise-px")
+    cams = [np.array([[float(e) for e in row] for row in c.P]) for c in scene.cameras]
+    pix = [np.eye(3) if A is None else np.array([[float(e) for e in row] for row in A]) for A in
+           (scene.pixels or [None] * scene.m)]
+    features = [(0, "d1", scene.d1_name, scene.d1)] + [
+        (k + 1, "row", name, f) for k, (names, group) in enumerate(zip(scene.row_names, scene.rows, strict=True))
+        for name, f in zip(names, group, strict=True)]
+    only_lines = scene.d1.kind == "line" and all(f.kind == "line" for group in scene.rows for f in group)
+    hypothesis: Hypothesis = "line" if only_lines else "point"
+    cameras, kinds, data, views = [], [], [], []
+    for view, _, name, f in features:
+        cameras.append(pix[view] @ cams[view])
+        views.append(view)
+        if f.kind == "point":
+            kinds.append("corner")
+            x = pix[view] @ np.array([float(c) for c in f.vector])
+            data.append([x[:2] / x[2], [0.0, 0.0]])
+            continue
+        ends = scene.segments[view].get(name) if scene.segments else None
+        if ends is None:
+            raise InputError(f"views[{view}].segments.{name}", "missing: the noise model measures a line by its "
+                                                               "endpoints (pixels); give them as [[x0, y0], [x1, y1]]")
+        kinds.append("segment")
+        e = [pix[view] @ np.array([float(c) for c in end]) for end in ends]
+        data.append([e[0][:2] / e[0][2], e[1][:2] / e[1][2]])
+    M, _ = float_matrix(scene.d1, scene.rows, scene.cameras[1:])
+    start = _start(np.array(M, dtype=float), np.array([float(c) for c in scene.d1.vector]), scene.d1.kind,
+                   hypothesis)
+    return Track(hypothesis, np.array(cameras), tuple(kinds), np.array(data, dtype=float), tuple(views), start,
+                 scene.name)
+
+
+def _start(M: np.ndarray, d1: np.ndarray, kind: str, hypothesis: Hypothesis) -> np.ndarray:
+    """The point X (or two points of L) from the kernel of M = W·diag(D_1, 1) (Comment 1)."""
+    if not np.all(np.isfinite(M)):
+        raise InputError("scene", "M has entries beyond the float64 range")
+    _, _, vh = np.linalg.svd(M)
+    if kind == "point":  # kernel [λ_1, 1]: X = (λ_1 x_1, 1), written (v_0 x_1, v_1) so that v_1 = 0 is allowed
+        v = vh[-1]
+        return _unit(np.array([*(v[0] * d1), v[1]]))
+    B = np.zeros((4, 4))
+    B[:3, :3] = _hat(d1)
+    B[3, 3] = 1.0
+    need = 1 if hypothesis == "point" else 2
+    K = vh[-(need + 1):].T  # the kernel: [l_1, 0] (killed by B) and `need` more directions
+    a = K.T @ np.array([*d1, 0.0])
+    _, _, w = np.linalg.svd(a[None, :])
+    rest = K @ w[1:].T  # the directions of the kernel orthogonal to [l_1, 0]
+    pts = (B @ rest).T
+    if hypothesis == "point":
+        return _unit(pts[0])
+    q, _ = np.linalg.qr(pts.T)
+    return q.T
+
+
+def _hat(u: np.ndarray) -> np.ndarray:
+    return np.array([[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]])
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    n = np.linalg.norm(v)
+    return v / n if n > 0 else v
+
+
+# --- the fit, batched over tracks of one shape ---------------------------------------------------------------
+
+
+class _Group:
+    """N tracks of the same hypothesis and observation kinds: state, residuals, Jacobian, steps."""
+
+    def __init__(self, tracks: Sequence[Track]) -> None:
+        first = tracks[0]
+        self.hypothesis = first.hypothesis
+        self.kinds = first.kinds
+        self.P = np.stack([t.cameras for t in tracks])  # (N, K, 3, 4)
+        self.data = np.stack([t.data for t in tracks])  # (N, K, 2, 2)
+        self.seg = np.array([k == "segment" for k in self.kinds])
+        self.n = len(tracks)
+        if self.hypothesis == "point":
+            X = np.stack([t.start for t in tracks])
+            self.X = X / np.linalg.norm(X, axis=1, keepdims=True)
+            self.theta = self._start_angles()
+            self.p = 3 + int(self.seg.sum())
+        else:
+            self.AB = np.stack([t.start for t in tracks])  # (N, 2, 4) orthonormal rows
+            self.p = 4
+        self._basis()
+
+    def _start_angles(self) -> np.ndarray:
+        d = self.data[:, self.seg, 1, :] - self.data[:, self.seg, 0, :]  # (N, S, 2) segment directions
+        return np.arctan2(d[..., 0], -d[..., 1])  # the normal (−d_y, d_x) as (cos θ, sin θ)
+
+    def _basis(self) -> None:
+        if self.hypothesis == "point":
+            _, _, vh = np.linalg.svd(self.X[:, None, :])
+            self.C = np.transpose(vh[:, 1:, :], (0, 2, 1))  # (N, 4, 3): the tangent space at X
+        else:
+            _, _, vh = np.linalg.svd(self.AB)
+            self.C = np.transpose(vh[:, 2:, :], (0, 2, 1))  # (N, 4, 2): the complement of span(A, B)
+
+    def residuals(self, delta: np.ndarray) -> np.ndarray:
+        """(N, 2K) residuals in pixels at the state moved by `delta` (N, p), real or complex."""
+        P, data = self.P, self.data
+        if self.hypothesis == "point":
+            X = self.X + np.einsum("nij,nj->ni", self.C, delta[:, :3])
+            y = np.einsum("nkij,nj->nki", P, X)
+            proj = y[..., :2] / y[..., 2:3]
+            r = proj - data[:, :, 0, :]
+            if self.seg.any():
+                th = self.theta + delta[:, 3:]
+                normal = np.stack([np.cos(th), np.sin(th)], axis=-1)[:, :, None, :]  # (N, S, 1, 2)
+                off = data[:, self.seg, :, :] - proj[:, self.seg, None, :]  # (N, S, 2 endpoints, 2)
+                r = r.astype(np.result_type(r, normal))
+                r[:, self.seg, :] = np.sum(normal * off, axis=-1)
+            return r.reshape(self.n, -1)
+        A = self.AB[:, 0] + np.einsum("nij,nj->ni", self.C, delta[:, :2])
+        B = self.AB[:, 1] + np.einsum("nij,nj->ni", self.C, delta[:, 2:4])
+        a = np.einsum("nkij,nj->nki", P, A)
+        b = np.einsum("nkij,nj->nki", P, B)
+        l = np.stack([a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1], a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
+                      a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]], axis=-1)  # the image of L, (N, K, 3)
+        size = np.sqrt(l[..., 0] ** 2 + l[..., 1] ** 2)[..., None]
+        r = (l[..., None, 0] * data[..., 0] + l[..., None, 1] * data[..., 1] + l[..., None, 2]) / size
+        return r.reshape(self.n, -1)
+
+    def jacobian(self) -> np.ndarray:
+        """(N, 2K, p) by complex steps: Im r(i h e_j)/h, exact to rounding (no subtraction)."""
+        cols = []
+        for j in range(self.p):
+            d = np.zeros((self.n, self.p), dtype=complex)
+            d[:, j] = STEP * 1j
+            cols.append(self.residuals(d).imag / STEP)
+        return np.stack(cols, axis=-1)
+
+    def move(self, delta: np.ndarray, which: np.ndarray) -> None:
+        """Take the step `delta` for the tracks `which` (a boolean mask)."""
+        if self.hypothesis == "point":
+            X = self.X + np.einsum("nij,nj->ni", self.C, delta[:, :3])
+            X /= np.linalg.norm(X, axis=1, keepdims=True)
+            self.X = np.where(which[:, None], X, self.X)
+            if self.seg.any():
+                self.theta = np.where(which[:, None], self.theta + delta[:, 3:], self.theta)
+        else:
+            A = self.AB[:, 0] + np.einsum("nij,nj->ni", self.C, delta[:, :2])
+            B = self.AB[:, 1] + np.einsum("nij,nj->ni", self.C, delta[:, 2:4])
+            q, _ = np.linalg.qr(np.stack([A, B], axis=-1))
+            self.AB = np.where(which[:, None, None], np.transpose(q, (0, 2, 1)), self.AB)
+        self._basis()
+
+    def estimate(self, i: int) -> list[list[float]]:
+        if self.hypothesis == "point":
+            return [list(map(float, self.X[i]))]
+        return [list(map(float, row)) for row in self.AB[i]]
+
+
+def _fit_group(g: _Group) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Levenberg–Marquardt on every track of the group at once: residuals, Jacobian, iterations, converged."""
+    zero = np.zeros((g.n, g.p))
+    r = g.residuals(zero)
+    cost = np.sum(r * r, axis=1)
+    lam = np.full(g.n, 1e-3)
+    active = np.ones(g.n, dtype=bool)
+    converged = np.zeros(g.n, dtype=bool)
+    iterations = np.zeros(g.n, dtype=int)
+    eye = np.eye(g.p)
+    for _ in range(MAX_ITERATIONS):
+        if not active.any():
+            break
+        J = g.jacobian()
+        scale = np.linalg.norm(J, axis=1)
+        scale[scale == 0] = 1.0
+        Js = J / scale[:, None, :]
+        A = np.einsum("nki,nkj->nij", Js, Js)
+        grad = np.einsum("nki,nk->ni", Js, r)
+        step = -np.linalg.solve(A + lam[:, None, None] * eye, grad[..., None])[..., 0] / scale
+        step[~active] = 0.0
+        saved = (g.X.copy(), g.theta.copy()) if g.hypothesis == "point" else g.AB.copy()
+        g.move(step, active)
+        r_new = g.residuals(zero)
+        cost_new = np.sum(r_new * r_new, axis=1)
+        better = active & np.isfinite(cost_new) & (cost_new <= cost)
+        worse = active & ~better
+        if worse.any():  # undo the step for those tracks and damp more
+            if g.hypothesis == "point":
+                g.X[worse], g.theta[worse] = saved[0][worse], saved[1][worse]
+            else:
+                g.AB[worse] = saved[worse]
+            g._basis()
+        gain = np.where(better, cost - cost_new, 0.0)
+        done = better & (gain <= 1e-13 * np.maximum(cost, 1e-300))
+        stuck = worse & (lam > 1e12)  # no descent at any damping: a minimum to rounding
+        r = np.where(better[:, None], r_new, r)
+        cost = np.where(better, cost_new, cost)
+        lam = np.where(better, np.maximum(lam / 10, 1e-12), lam * 10)
+        iterations += active
+        converged |= done | stuck
+        active &= ~(done | stuck)
+    return r, g.jacobian(), iterations, converged
+
+
+def _detectable(J: np.ndarray, seg: np.ndarray, hypothesis: Hypothesis) -> np.ndarray:
+    """(N, K) redundancy ρ of each observation's 2×2 block of I − J(JᵀJ)⁻¹Jᵀ, in the direction a mismatch of
+    that observation can take: any direction for a corner or an image of L; for a line through the image of X,
+    the direction that moves it off that point (the other one, a turn about it, keeps the hypothesis)."""
+    n, rows, _ = J.shape
+    Q, _ = np.linalg.qr(J)
+    H = np.einsum("nik,njk->nij", Q, Q)
+    K = rows // 2
+    idx = np.arange(K)
+    blocks = np.empty((n, K, 2, 2))
+    for a in range(2):
+        for b in range(2):
+            blocks[:, :, a, b] = (1.0 if a == b else 0.0) - H[:, 2 * idx + a, 2 * idx + b]
+    eig = np.linalg.eigvalsh(blocks)  # ascending
+    rho = eig[..., 0].copy()
+    if hypothesis == "point":
+        rho[:, seg] = eig[:, seg, 1]
+    return np.clip(rho, 0.0, 1.0)
+
+
+def fit(tracks: Sequence[Track], model: NoiseModel | None = None) -> list[Result]:
+    """The verdict of every track (in order), the tracks of one shape fitted together."""
+    model = model or NoiseModel()
+    results: list[Result | None] = [None] * len(tracks)
+    groups: dict[tuple[str, tuple[str, ...]], list[int]] = {}
+    for i, t in enumerate(tracks):
+        groups.setdefault((t.hypothesis, t.kinds), []).append(i)
+    for (hypothesis, kinds), members in groups.items():
+        g = _Group([tracks[i] for i in members])
+        r, J, iterations, converged = _fit_group(g)
+        n_meas = 2 * len(kinds)
+        dof = n_meas - g.p
+        rho = _detectable(J, g.seg, hypothesis) if dof > 0 else np.zeros((g.n, len(kinds)))
+        cost = np.sum(r * r, axis=1)
+        stats = cost / model.noise_px**2
+        dist = np.sqrt(r.reshape(g.n, len(kinds), 2) ** 2).reshape(g.n, -1)
+        for row, i in enumerate(members):
+            results[i] = _result(model, dof, float(stats[row]), rho[row], float(np.sqrt(cost[row] / n_meas)),
+                                 float(dist[row].max()), int(iterations[row]), bool(converged[row]),
+                                 g.estimate(row), tracks[i])
+    return results  # type: ignore[return-value]
+
+
+def _result(model: NoiseModel, dof: int, stat: float, rho: np.ndarray, rms: float, worst: float,
+            iterations: int, converged: bool, estimate: list[list[float]], track: Track) -> Result:
+    common = {"rms_px": rms, "max_px": worst, "iterations": iterations, "converged": converged,
+              "estimate": estimate, "views": track.views, "kinds": track.kinds, "model": model}
+    if dof <= 0:
+        return Result("undecided", stat, dof, math.nan, 0.0, detectable_px=[math.inf] * len(rho), weakest=None,
+                      reason=f"no constraint: {2 * len(track.kinds)} measured components and as many fitted "
+                             "parameters (0 degrees of freedom), so no mismatch can be seen", **common)
+    q = chisquare.isf(model.alpha, dof)
+    lam0 = chisquare.noncentrality(model.alpha, dof, model.power)
+    with np.errstate(divide="ignore"):
+        bias = np.where(rho > 1e-12, model.noise_px * np.sqrt(lam0 / np.maximum(rho, 1e-300)), np.inf)
+    weakest = int(np.argmax(bias))
+    log10_p = chisquare.log10_sf(stat, dof)
+    if not converged:
+        verdict, reason = "undecided", f"the fit did not converge in {iterations} iterations"
+    elif stat > q:
+        verdict = "violated"
+        reason = (f"statistic {stat:.4g} > {q:.4g}, the χ²({dof}) quantile at α = {model.alpha:g}: the features do "
+                  f"not correspond within {model.noise_px:g} px")
+    elif bias[weakest] > model.detect:
+        verdict = "undecided"
+        reason = (f"statistic {stat:.4g} ≤ {q:.4g}, but a mismatch in observation {weakest} (view "
+                  f"{track.views[weakest]}, {track.kinds[weakest]}) smaller than {bias[weakest]:.3g} px would go "
+                  f"unseen with probability > {1 - model.power:g} (detect_px = {model.detect:g}): near-degenerate "
+                  "geometry")
+    else:
+        verdict = "holds"
+        reason = (f"statistic {stat:.4g} ≤ {q:.4g}, the χ²({dof}) quantile at α = {model.alpha:g}; any single "
+                  f"mismatch ≥ {model.detect:g} px would have been seen")
+    return Result(verdict, stat, dof, q, log10_p, detectable_px=[float(b) for b in bias], weakest=weakest,
+                  reason=reason, **common)
+
+
+__all__ = ["DEFAULT_ALPHA", "DEFAULT_NOISE_PX", "NoiseModel", "Result", "Track", "fit", "track_of_scene"]
