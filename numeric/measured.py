@@ -56,7 +56,7 @@ DEFAULT_NOISE_PX = 1.0
 DEFAULT_ALPHA = 1e-3
 DETECT_FACTOR = 30.0  # the default detect_px is this many noise_px
 DEFAULT_POWER = 0.8
-MAX_ITERATIONS = 200
+MAX_ITERATIONS = 2000
 STEP = 1e-20  # the complex step
 
 Hypothesis = Literal["point", "line"]
@@ -167,30 +167,37 @@ def _round(x: float) -> float | None:
 def track_of_scene(scene: Any) -> Track:
     """The `Track` of a `mvrank.scene.Scene`: pixel cameras, measurements in pixels, the start from M's kernel.
 
-    Raises `InputError` naming the field when the noise model cannot be stated: a line without measured
-    endpoints (``views[i].segments``), or a plane row (53), which the model does not cover.
+    Everything is first moved to pixels (the scene's ``views[i].pixels``) and to a canonical world frame fixed by
+    the first two pixel cameras (`canonical_cameras`), and M (eq. 50) is built there from the pixel features: so
+    the start, and with it the whole fit, is the same (to rounding) whatever image coordinates and world frame
+    the scene was written in. Raises `InputError` naming the field when the noise model cannot be stated: a line
+    without measured endpoints (``views[i].segments``), or a plane row (53), which the model does not cover.
     """
+    from mvrank.geometry import Camera
+    from mvrank.matrix import Feature
     from mvrank.numeric.floatrank import float_matrix
 
     if scene.plane is not None:
         raise InputError("plane", "the noise model does not cover the plane row (53); check this scene without "
                                   "--noise-px")
-    cams = [np.array([[float(e) for e in row] for row in c.P]) for c in scene.cameras]
     pix = [np.eye(3) if A is None else np.array([[float(e) for e in row] for row in A]) for A in
            (scene.pixels or [None] * scene.m)]
-    features = [(0, "d1", scene.d1_name, scene.d1)] + [
-        (k + 1, "row", name, f) for k, (names, group) in enumerate(zip(scene.row_names, scene.rows, strict=True))
+    cams = canonical_cameras([pix[i] @ np.array([[float(e) for e in row] for row in c.P])
+                              for i, c in enumerate(scene.cameras)])
+    features = [(0, scene.d1_name, scene.d1)] + [
+        (k + 1, name, f) for k, (names, group) in enumerate(zip(scene.row_names, scene.rows, strict=True))
         for name, f in zip(names, group, strict=True)]
     only_lines = scene.d1.kind == "line" and all(f.kind == "line" for group in scene.rows for f in group)
     hypothesis: Hypothesis = "line" if only_lines else "point"
-    cameras, kinds, data, views = [], [], [], []
-    for view, _, name, f in features:
-        cameras.append(pix[view] @ cams[view])
+    cameras, kinds, data, views, in_pixels = [], [], [], [], []
+    for view, name, f in features:
+        cameras.append(cams[view])
         views.append(view)
         if f.kind == "point":
             kinds.append("corner")
             x = pix[view] @ np.array([float(c) for c in f.vector])
             data.append([x[:2] / x[2], [0.0, 0.0]])
+            in_pixels.append(Feature("point", list(x / np.linalg.norm(x))))
             continue
         ends = scene.segments[view].get(name) if scene.segments else None
         if ends is None:
@@ -198,12 +205,46 @@ def track_of_scene(scene: Any) -> Track:
                                                                "endpoints (pixels); give them as [[x0, y0], [x1, y1]]")
         kinds.append("segment")
         e = [pix[view] @ np.array([float(c) for c in end]) for end in ends]
-        data.append([e[0][:2] / e[0][2], e[1][:2] / e[1][2]])
-    M, _ = float_matrix(scene.d1, scene.rows, scene.cameras[1:])
-    start = _start(np.array(M, dtype=float), np.array([float(c) for c in scene.d1.vector]), scene.d1.kind,
-                   hypothesis)
+        e = [v / v[2] for v in e]
+        data.append([e[0][:2], e[1][:2]])
+        l = np.cross(e[0], e[1])
+        in_pixels.append(Feature("line", list(l / np.linalg.norm(l))))
+    d1 = in_pixels[0]
+    rows, k = [], 1
+    for group in scene.rows:
+        rows.append(in_pixels[k:k + len(group)])
+        k += len(group)
+    motions = [Camera.from_P(c.tolist()) for c in cams[1:]]
+    M, _ = float_matrix(d1, rows, motions)
+    start = _start(np.array(M, dtype=float), np.array(d1.vector), d1.kind, hypothesis)
     return Track(hypothesis, np.array(cameras), tuple(kinds), np.array(data, dtype=float), tuple(views), start,
                  scene.name)
+
+
+def canonical_cameras(cameras: Sequence[np.ndarray]) -> list[np.ndarray]:
+    """The cameras in a world frame fixed by the first two: Π_1 = [I, 0] (eq. 15), and of the frames that keep
+    it (Π ↦ Π[[I, 0], [v, s]]) the one where Π_2 = [R_2, T_2] has ‖T_2‖ = 1 and R_2 nearest 0 (v = −T_2ᵀR_2/‖T_2‖²);
+    each camera scaled to unit norm. Any projective change of world frame, and any scaling of a camera, gives the
+    same cameras (up to rounding and the sign of each camera)."""
+    from mvrank.geometry import Camera, reference_frame
+
+    Ps = [np.asarray(P, dtype=float) / np.linalg.norm(P) for P in cameras]
+    frame = reference_frame(Camera.from_P(Ps[0].tolist()))
+    H = np.array(frame.H, dtype=float)
+    if len(Ps) > 1:
+        P2 = Ps[1] @ H
+        R2, T2 = P2[:, :3], P2[:, 3]
+        t = float(T2 @ T2)
+        if t > 1e-24 * float(np.sum(R2 * R2)):
+            K = np.eye(4)
+            K[3, :3] = -(T2 @ R2) / t
+            K[3, 3] = 1.0 / math.sqrt(t)
+            H = H @ K
+    out = []
+    for P in Ps:
+        Q = P @ H
+        out.append(Q / np.linalg.norm(Q))
+    return out
 
 
 def _start(M: np.ndarray, d1: np.ndarray, kind: str, hypothesis: Hypothesis) -> np.ndarray:
@@ -248,17 +289,23 @@ class _Group:
         first = tracks[0]
         self.hypothesis = first.hypothesis
         self.kinds = first.kinds
-        self.P = np.stack([t.cameras for t in tracks])  # (N, K, 3, 4)
+        # each track in a frame where its start is (0, 0, 0, 1) at unit distance from the first camera's centre
+        # (X = F Y): the same minimum in pixels, and steps of the same size in every direction
+        self.F = np.stack([_conditioning(t.start, t.cameras[0]) for t in tracks])  # (N, 4, 4)
+        P = np.stack([t.cameras for t in tracks]) @ self.F[:, None]  # (N, K, 3, 4)
+        self.P = P / np.linalg.norm(P, axis=(2, 3), keepdims=True)
         self.data = np.stack([t.data for t in tracks])  # (N, K, 2, 2)
         self.seg = np.array([k == "segment" for k in self.kinds])
         self.n = len(tracks)
+        starts = np.linalg.solve(self.F[:, None], np.stack([np.atleast_2d(t.start) for t in tracks])[..., None])[..., 0]
         if self.hypothesis == "point":
-            X = np.stack([t.start for t in tracks])
+            X = starts[:, 0]
             self.X = X / np.linalg.norm(X, axis=1, keepdims=True)
             self.theta = self._start_angles()
             self.p = 3 + int(self.seg.sum())
         else:
-            self.AB = np.stack([t.start for t in tracks])  # (N, 2, 4) orthonormal rows
+            q, _ = np.linalg.qr(np.transpose(starts, (0, 2, 1)))
+            self.AB = np.transpose(_span_basis(np.einsum("nik,njk->nij", q, q), 2), (0, 2, 1))  # (N, 2, 4)
             self.p = 4
         self._basis()
 
@@ -267,12 +314,11 @@ class _Group:
         return np.arctan2(d[..., 0], -d[..., 1])  # the normal (−d_y, d_x) as (cos θ, sin θ)
 
     def _basis(self) -> None:
-        if self.hypothesis == "point":
-            _, _, vh = np.linalg.svd(self.X[:, None, :])
-            self.C = np.transpose(vh[:, 1:, :], (0, 2, 1))  # (N, 4, 3): the tangent space at X
-        else:
-            _, _, vh = np.linalg.svd(self.AB)
-            self.C = np.transpose(vh[:, 2:, :], (0, 2, 1))  # (N, 4, 2): the complement of span(A, B)
+        """The tangent directions: the complement of X (N, 4, 3), or of span(A, B) (N, 4, 2), each a basis chosen
+        from the subspace alone (`_span_basis`), so that the steps do not depend on how the start was written."""
+        span = self.X[:, None, :] if self.hypothesis == "point" else self.AB
+        eye = np.eye(4)
+        self.C = _span_basis(eye - np.einsum("nki,nkj->nij", span, span), 4 - span.shape[1])
 
     def residuals(self, delta: np.ndarray) -> np.ndarray:
         """(N, 2K) residuals in pixels at the state moved by `delta` (N, p), real or complex."""
@@ -320,13 +366,62 @@ class _Group:
             A = self.AB[:, 0] + np.einsum("nij,nj->ni", self.C, delta[:, :2])
             B = self.AB[:, 1] + np.einsum("nij,nj->ni", self.C, delta[:, 2:4])
             q, _ = np.linalg.qr(np.stack([A, B], axis=-1))
-            self.AB = np.where(which[:, None, None], np.transpose(q, (0, 2, 1)), self.AB)
+            moved = np.transpose(_span_basis(np.einsum("nik,njk->nij", q, q), 2), (0, 2, 1))
+            self.AB = np.where(which[:, None, None], moved, self.AB)
         self._basis()
 
     def estimate(self, i: int) -> list[list[float]]:
-        if self.hypothesis == "point":
-            return [list(map(float, self.X[i]))]
-        return [list(map(float, row)) for row in self.AB[i]]
+        """The fitted X (or two points of L) in the frame of the track's cameras, unit length."""
+        rows = [self.X[i]] if self.hypothesis == "point" else list(self.AB[i])
+        return [list(map(float, _unit(self.F[i] @ Y))) for Y in rows]
+
+
+def _conditioning(start: np.ndarray, first: np.ndarray) -> np.ndarray:
+    """F = [[d·I, c], [0, 1]] with c a finite point of the start (the point, or L's point nearest the first
+    camera's centre) and d its distance from that centre; the identity when the start is at infinity."""
+    _, _, vh = np.linalg.svd(first)
+    o = vh[-1]
+    pts = np.atleast_2d(start)
+    if abs(o[3]) < 1e-12 * np.linalg.norm(o):
+        return np.eye(4)
+    o = o[:3] / o[3]
+    if len(pts) == 1:
+        if abs(pts[0, 3]) < 1e-12 * np.linalg.norm(pts[0]):
+            return np.eye(4)
+        c = pts[0, :3] / pts[0, 3]
+    else:  # L = span(A, B): a finite point a and a direction u, then the point of a + t·u nearest o
+        A, B = pts
+        w = np.array([A[3], B[3]])
+        if np.linalg.norm(w) < 1e-12:
+            return np.eye(4)
+        a4 = (w[0] * A + w[1] * B) / (w @ w)  # the combination with w = 1
+        u4 = w[1] * A - w[0] * B  # the combination with w = 0: a direction
+        a, u = a4[:3], u4[:3]
+        c = a + u * ((o - a) @ u) / (u @ u) if u @ u > 0 else a
+    d = float(np.linalg.norm(c - o))
+    if not np.isfinite(d) or d == 0:
+        return np.eye(4)
+    F = np.eye(4) * d
+    F[:3, 3] = c
+    F[3, 3] = 1.0
+    return F
+
+
+def _span_basis(projector: np.ndarray, k: int) -> np.ndarray:
+    """(N, 4, k): an orthonormal basis of the range of each orthogonal projector (N, 4, 4), picked from the
+    subspace alone — Gram–Schmidt on the projector's columns, largest remaining column first — so the same
+    subspace gives the same basis (a basis from an SVD may turn within it)."""
+    n = projector.shape[0]
+    rest = projector.copy()
+    out = np.empty((n, 4, k))
+    rows = np.arange(n)
+    for j in range(k):
+        pick = np.argmax(np.einsum("nij,nij->nj", rest, rest), axis=1)
+        col = rest[rows, :, pick]
+        col = col / np.linalg.norm(col, axis=1, keepdims=True)
+        out[:, :, j] = col
+        rest = rest - np.einsum("ni,nj->nij", col, np.einsum("ni,nij->nj", col, rest))
+    return out
 
 
 def _fit_group(g: _Group) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -363,11 +458,11 @@ def _fit_group(g: _Group) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarra
                 g.AB[worse] = saved[worse]
             g._basis()
         gain = np.where(better, cost - cost_new, 0.0)
-        done = better & (gain <= 1e-13 * np.maximum(cost, 1e-300))
+        done = better & (gain <= 1e-10 * np.maximum(cost, 1e-300))
         stuck = worse & (lam > 1e12)  # no descent at any damping: a minimum to rounding
         r = np.where(better[:, None], r_new, r)
         cost = np.where(better, cost_new, cost)
-        lam = np.where(better, np.maximum(lam / 10, 1e-12), lam * 10)
+        lam = np.where(better, np.maximum(lam / 10, 1e-12), np.where(worse, np.minimum(lam * 10, 1e20), lam))
         iterations += active
         converged |= done | stuck
         active &= ~(done | stuck)

@@ -126,13 +126,19 @@ def test_point_scene_layout(datasets):
 
 
 @needs_data
-def test_origin_ground_truth_is_homogeneous(datasets):
-    # University Library's p3d row 508 is exactly (0, 0, 0) (and reprojects onto its corners): the origin
+def test_origin_ground_truth_is_a_point(datasets):
+    # University Library's p3d row 508 is exactly (0, 0, 0) (and reprojects onto its corners): the origin, which the
+    # scene reader must take for a point (only a homogeneous [0, 0, 0, 0] is the zero vector)
     ds = datasets["vgg-university-library"]
     assert not ds.points3d[507].any()
     doc = point_scene(ds, 507)
-    assert doc["ground_truth"]["points"]["p"] == [0.0, 0.0, 0.0, 1.0]
-    parse_scene(json.dumps(doc))
+    assert doc["ground_truth"]["points"]["p"] == [0.0, 0.0, 0.0]
+    scene = parse_scene(json.dumps(doc))
+    X = scene.frame.point([0.0, 0.0, 0.0, 1.0])
+    assert scene.ground_truth_points["p"] == X
+    doc["ground_truth"]["points"]["p"] = [0.0, 0.0, 0.0, 0.0]
+    with pytest.raises(InputError, match="ground_truth.points.p: zero vector"):
+        parse_scene(json.dumps(doc))
 
 
 @needs_data
