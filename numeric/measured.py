@@ -58,6 +58,7 @@ DETECT_FACTOR = 30.0  # the default detect_px is this many noise_px
 DEFAULT_POWER = 0.8
 MAX_ITERATIONS = 2000
 STEP = 1e-20  # the complex step
+GTOL = 1e-7
 
 Hypothesis = Literal["point", "line"]
 
@@ -430,6 +431,7 @@ def _fit_group(g: _Group) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarra
     r = g.residuals(zero)
     cost = np.sum(r * r, axis=1)
     lam = np.full(g.n, 1e-3)
+    nu = np.full(g.n, 2.0)
     active = np.ones(g.n, dtype=bool)
     converged = np.zeros(g.n, dtype=bool)
     iterations = np.zeros(g.n, dtype=int)
@@ -443,8 +445,15 @@ def _fit_group(g: _Group) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarra
         Js = J / scale[:, None, :]
         A = np.einsum("nki,nkj->nij", Js, Js)
         grad = np.einsum("nki,nk->ni", Js, r)
-        step = -np.linalg.solve(A + lam[:, None, None] * eye, grad[..., None])[..., 0] / scale
-        step[~active] = 0.0
+        # MINPACK's gtol: the residual is orthogonal to every (unit) column of J, to 1e-7 — a minimum, even at
+        # the bottom of a long flat valley (a point drifting towards infinity) where the cost hardly changes
+        flat = active & (np.max(np.abs(grad), axis=1) <= GTOL * np.sqrt(np.sum(r * r, axis=1)))
+        converged |= flat
+        active &= ~flat
+        scaled = -np.linalg.solve(A + lam[:, None, None] * eye, grad[..., None])[..., 0]
+        scaled[~active] = 0.0
+        step = scaled / scale
+        predicted = -(2 * np.sum(grad * scaled, axis=1) + np.einsum("ni,nij,nj->n", scaled, A, scaled))
         saved = (g.X.copy(), g.theta.copy()) if g.hypothesis == "point" else g.AB.copy()
         g.move(step, active)
         r_new = g.residuals(zero)
@@ -462,7 +471,13 @@ def _fit_group(g: _Group) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarra
         stuck = worse & (lam > 1e12)  # no descent at any damping: a minimum to rounding
         r = np.where(better[:, None], r_new, r)
         cost = np.where(better, cost_new, cost)
-        lam = np.where(better, np.maximum(lam / 10, 1e-12), np.where(worse, np.minimum(lam * 10, 1e20), lam))
+        # Nielsen's damping: shrink by the quality ρ of the quadratic model, grow geometrically on failure
+        with np.errstate(divide="ignore", invalid="ignore"):
+            rho = np.where(predicted > 0, gain / predicted, 0.0)
+        shrink = np.maximum(1 / 3, 1 - (2 * rho - 1) ** 3)
+        lam = np.where(better, np.maximum(lam * shrink, 1e-15),
+                       np.where(worse, np.minimum(lam * nu, 1e20), lam))
+        nu = np.where(better, 2.0, np.where(worse, np.minimum(nu * 2, 1e10), nu))
         iterations += active
         converged |= done | stuck
         active &= ~(done | stuck)
