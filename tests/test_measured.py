@@ -343,7 +343,7 @@ def test_the_issue_rates_on_all_seven_sets(all_rows):
 
 def _rq(A: np.ndarray) -> np.ndarray:
     """K of A = K R (K upper triangular with a positive diagonal)."""
-    q, r = np.linalg.qr(np.flipud(A).T)
+    _, r = np.linalg.qr(np.flipud(A).T)
     Kf = np.flipud(np.fliplr(r.T))
     return Kf @ np.diag(np.sign(np.diag(Kf)))
 

@@ -137,7 +137,7 @@ def test_origin_ground_truth_is_a_point(datasets):
     X = scene.frame.point([0.0, 0.0, 0.0, 1.0])
     assert scene.ground_truth_points["p"] == X
     doc["ground_truth"]["points"]["p"] = [0.0, 0.0, 0.0, 0.0]
-    with pytest.raises(InputError, match="ground_truth.points.p: zero vector"):
+    with pytest.raises(InputError, match=r"ground_truth\.points\.p: zero vector"):
         parse_scene(json.dumps(doc))
 
 
