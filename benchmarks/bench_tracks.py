@@ -23,7 +23,7 @@ from mvrank.numeric.measured import NoiseModel
 from mvrank.numeric.twins import mismatched_twins
 from mvrank.scene import parse_scene
 from mvrank.tracks_command import auc, check_set, summarise
-from mvrank.vgg import default_data_root, find_sets, line_scene, load_vgg, point_scene
+from mvrank.vgg import default_data_root, find_sets, line_scene, load_vgg, point_scene, seen_counts
 
 TARGET_S = 30.0
 
@@ -62,7 +62,7 @@ def bare_aucs(folder: Path) -> dict[str, float]:
     ds = load_vgg(folder)
     out = {}
     for kind, tracks, make in (("points", ds.point_tracks, point_scene), ("lines", ds.line_tracks, line_scene)):
-        keep = [t for t in range(len(tracks)) if (tracks[t] >= 0).sum() >= 3]
+        keep = [int(t) for t in np.flatnonzero(seen_counts(tracks) >= 3)]
         twins, _, donor = mismatched_twins(tracks, 0, 3)
         a = [sigma_ratio(normalised(make(ds, t))) for t in keep]
         b = [sigma_ratio(normalised(make(ds, t, twins, donor=int(donor[t])))) for t in keep if donor[t] >= 0]

@@ -70,10 +70,14 @@ def check_scene(scene: Scene, dps: int | None = None, force_float: bool = False,
         report["notes"] = notes
     if scene.exact and (scene.ground_truth_points or scene.ground_truth_lines):
         report["ground_truth_mismatches"] = scene.ground_truth_mismatches()
+    return _with_expect(report, scene)
+
+
+def _with_expect(report: dict[str, Any], scene: Scene) -> dict[str, Any]:
+    """The report with the scene's ``expect`` block and whether its rank and verdict met it."""
     if scene.expect:
-        got = {"rank": verdict.rank, "verdict": verdict.verdict}
         report["expected"] = scene.expect
-        report["as_expected"] = all(got[k] == v for k, v in scene.expect.items())
+        report["as_expected"] = all(report[k] == v for k, v in scene.expect.items())
     return report
 
 
@@ -92,11 +96,7 @@ def _noise_report(scene: Scene, noise: NoiseModel) -> dict[str, Any]:
               "case": case.equation, "shape": list(pattern.shape()), "rank": rank,
               "bounds": [case.lower, case.upper], "verdict": result.verdict, "exact": False,
               "evidence": result.to_json(), "reading": result.reason}
-    if scene.expect:
-        got = {"rank": rank, "verdict": result.verdict}
-        report["expected"] = scene.expect
-        report["as_expected"] = all(got[k] == v for k, v in scene.expect.items())
-    return report
+    return _with_expect(report, scene)
 
 
 # --- inputs -------------------------------------------------------------------------------------------

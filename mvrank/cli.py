@@ -41,17 +41,16 @@ def _cmd_check(args: argparse.Namespace) -> int:
     form: checking.Form = ("json" if one else "jsonl") if args.json else "table"
     noise = None
     if args.noise_px is not None or args.alpha is not None or args.detect_px is not None:
-        from mvrank.numeric.measured import DEFAULT_ALPHA, NoiseModel
+        from mvrank.numeric.measured import NoiseModel
 
         if args.noise_px is None:
             print("mvrank check: --alpha and --detect-px go with --noise-px S (the image noise in pixels)",
                   file=sys.stderr)
             return 2
         try:
-            noise = NoiseModel(args.noise_px, DEFAULT_ALPHA if args.alpha is None else args.alpha, args.detect_px)
-        except ValueError as exc:  # "noise_px: expected …" → "--noise-px: expected …"
-            name, what = str(exc).split(": ", 1)
-            print(f"mvrank check: --{name.replace('_', '-')}: {what}", file=sys.stderr)
+            noise = NoiseModel.from_options(args.noise_px, args.alpha, args.detect_px)
+        except ValueError as exc:
+            print(f"mvrank check: {exc}", file=sys.stderr)
             return 2
     opts = checking.Options(args.dps, args.float, form, checking.label_width(files), noise)
     outcomes = checking.run(checking.sources(files), opts, args.workers)

@@ -70,16 +70,14 @@ class Row:
         return -self.result.log10_p
 
     def to_json(self) -> dict[str, Any]:
+        from mvrank.numeric.measured import report_float
+
         out = {"source": self.source, "kind": self.kind, "track": self.track, "twin": self.twin, "scene": self.scene,
-               "verdict": self.result.verdict, "score": _round(self.score)}
+               "verdict": self.result.verdict, "score": report_float(self.score)}
         if self.twin:
             out.update(replaced_view=self.replaced_view, donor=self.donor)
         out["evidence"] = self.result.to_json()
         return out
-
-
-def _round(x: float) -> float:
-    return float(f"{x:.12g}")
 
 
 # --- inputs -------------------------------------------------------------------------------------------------
@@ -116,15 +114,16 @@ def _track(doc: dict[str, Any]) -> Any:
 
 def check_set(folder: Path, model: Any, seed: int, min_views: int, twins: bool, step: Any = None) -> list[Row]:
     """Every track of one VGG set seen in ≥ `min_views` views, and (`twins`) its mismatched twin, checked."""
+    import numpy as np
+
     from mvrank.numeric.measured import fit
     from mvrank.numeric.twins import mismatched_twins
-    from mvrank.vgg import line_scene, load_vgg, point_scene
+    from mvrank.vgg import line_scene, load_vgg, point_scene, seen_counts
 
     ds = load_vgg(folder)
     rows: list[Row] = []
     for kind, tracks, make in (("points", ds.point_tracks, point_scene), ("lines", ds.line_tracks, line_scene)):
-        seen = (tracks >= 0).sum(axis=1) if len(tracks) else tracks
-        chosen = [int(t) for t in range(len(tracks)) if seen[t] >= min_views]
+        chosen = [int(t) for t in np.flatnonzero(seen_counts(tracks) >= min_views)]
         if not chosen:
             continue
         docs = [make(ds, t) for t in chosen]
@@ -158,15 +157,13 @@ def check_scenes(path: Path, model: Any) -> list[Row]:
             raise InputError(src.label, src.error)
         try:
             scene = load_scene(src.path) if src.text is None else parse_scene(src.text, field="line")
+            track = None if scene.exact else track_of_scene(scene)
         except InputError as exc:
             raise InputError(f"{src.label}: {exc.field}", exc.message) from None
-        if scene.exact:
+        if track is None:
             raise InputError(src.label, "an exact scene: its rank is decided exactly by mvrank check, and the noise "
                                         "model is for measured (float) data")
-        try:
-            tracks.append(track_of_scene(scene))
-        except InputError as exc:
-            raise InputError(f"{src.label}: {exc.field}", exc.message) from None
+        tracks.append(track)
         names.append(scene.name or src.label)
         name = instance_name(scene.pattern)
         kinds.append({"M_p": "points", "M_l": "lines"}.get(name, name))
@@ -307,18 +304,16 @@ def plot(rows: Sequence[Row], path: str, alpha: float) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run ``mvrank tracks``; returns the exit status."""
-    from mvrank.numeric.measured import DEFAULT_ALPHA, DEFAULT_NOISE_PX, NoiseModel
+    from mvrank.numeric.measured import NoiseModel
     from mvrank.output import atomic_writer
 
     if args.min_views < 2:
         print("mvrank tracks: --min-views must be at least 2", file=sys.stderr)
         return 2
     try:
-        model = NoiseModel(DEFAULT_NOISE_PX if args.noise_px is None else args.noise_px,
-                           DEFAULT_ALPHA if args.alpha is None else args.alpha, args.detect_px)
+        model = NoiseModel.from_options(args.noise_px, args.alpha, args.detect_px)
     except ValueError as exc:
-        name, what = str(exc).split(": ", 1)
-        print(f"mvrank tracks: --{name.replace('_', '-')}: {what}", file=sys.stderr)
+        print(f"mvrank tracks: {exc}", file=sys.stderr)
         return 2
     if args.plot:
         try:

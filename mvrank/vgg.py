@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 
 from mvrank.errors import InputError
+from mvrank.features import line_through
 
 FORMAT = "mvrank-scene/1"
 _NUMBERED = re.compile(r"^(.*?)(\d+)\.(P|corners|lines)$")
@@ -291,8 +292,7 @@ def _scene(ds: DataSet, kind: str, t: int, tracks: np.ndarray | None, name_suffi
 
 def coimage(x0: float, y0: float, x1: float, y1: float) -> list[float]:
     """The coimage l = (x0, y0, 1) × (x1, y1, 1) of the line through two image points, as floats."""
-    x0, y0, x1, y1 = float(x0), float(y0), float(x1), float(y1)
-    return [y0 - y1, x1 - x0, x0 * y1 - y0 * x1]
+    return line_through([float(x0), float(y0), 1.0], [float(x1), float(y1), 1.0])
 
 
 def point_scene(ds: DataSet, t: int, tracks: np.ndarray | None = None, *, name_suffix: str | None = None,
@@ -327,7 +327,7 @@ def scenes(ds: DataSet, kind: str = "points", min_views: int = 3, tracks: np.nda
         raise ValueError("a scene needs at least 2 views")
     make = point_scene if kind == "points" else line_scene
     rows = (ds.point_tracks if kind == "points" else ds.line_tracks) if tracks is None else np.asarray(tracks)
-    counts = (rows >= 0).sum(axis=1)
+    counts = seen_counts(rows)
     for t in np.flatnonzero(counts >= min_views):
         if donors is not None and donors[t] < 0:
             continue

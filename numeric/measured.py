@@ -50,6 +50,7 @@ from typing import Any, Literal
 import numpy as np
 
 from mvrank.errors import InputError
+from mvrank.geometry import hat
 from mvrank.numeric import chisquare
 
 DEFAULT_NOISE_PX = 1.0
@@ -88,6 +89,17 @@ class NoiseModel:
 
     def to_json(self) -> dict[str, float]:
         return {"noise_px": self.noise_px, "alpha": self.alpha, "detect_px": self.detect, "power": self.power}
+
+    @classmethod
+    def from_options(cls, noise_px: float | None, alpha: float | None, detect_px: float | None) -> NoiseModel:
+        """The model of the command-line options (None: the default); a bad value raises `ValueError` worded for
+        the option, e.g. ``--noise-px: expected a positive number of pixels, got -1.0``."""
+        try:
+            return cls(DEFAULT_NOISE_PX if noise_px is None else noise_px,
+                       DEFAULT_ALPHA if alpha is None else alpha, detect_px)
+        except ValueError as exc:  # "noise_px: expected …" → "--noise-px: expected …"
+            name, what = str(exc).split(": ", 1)
+            raise ValueError(f"--{name.replace('_', '-')}: {what}") from None
 
 
 @dataclass
@@ -139,23 +151,23 @@ class Result:
             "method": "noise-model",
             "precision": "float",
             **self.model.to_json(),
-            "statistic": _round(self.statistic),
+            "statistic": report_float(self.statistic),
             "dof": self.dof,
-            "threshold": _round(self.threshold),
-            "log10_p": _round(self.log10_p),
-            "rms_px": _round(self.rms_px),
-            "max_px": _round(self.max_px),
-            "detectable_px": [_round(b) for b in self.detectable_px],
+            "threshold": report_float(self.threshold),
+            "log10_p": report_float(self.log10_p),
+            "rms_px": report_float(self.rms_px),
+            "max_px": report_float(self.max_px),
+            "detectable_px": [report_float(b) for b in self.detectable_px],
             "observations": [{"view": v, "kind": k} for v, k in zip(self.views, self.kinds, strict=True)],
             "weakest_observation": self.weakest,
             "iterations": self.iterations,
             "converged": self.converged,
-            "estimate": [[_round(c) for c in row] for row in self.estimate],
+            "estimate": [[report_float(c) for c in row] for row in self.estimate],
             "reason": self.reason,
         }
 
 
-def _round(x: float) -> float | None:
+def report_float(x: float) -> float | None:
     """Floats in reports: 12 significant digits (the last bits depend on the BLAS), None for infinity."""
     if not math.isfinite(x):
         return None
@@ -257,7 +269,7 @@ def _start(M: np.ndarray, d1: np.ndarray, kind: str, hypothesis: Hypothesis) -> 
         v = vh[-1]
         return _unit(np.array([*(v[0] * d1), v[1]]))
     B = np.zeros((4, 4))
-    B[:3, :3] = _hat(d1)
+    B[:3, :3] = hat(list(d1))
     B[3, 3] = 1.0
     need = 1 if hypothesis == "point" else 2
     K = vh[-(need + 1):].T  # the kernel: [l_1, 0] (killed by B) and `need` more directions
@@ -269,10 +281,6 @@ def _start(M: np.ndarray, d1: np.ndarray, kind: str, hypothesis: Hypothesis) -> 
         return _unit(pts[0])
     q, _ = np.linalg.qr(pts.T)
     return q.T
-
-
-def _hat(u: np.ndarray) -> np.ndarray:
-    return np.array([[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]])
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -519,7 +527,7 @@ def fit(tracks: Sequence[Track], model: NoiseModel | None = None) -> list[Result
         rho = _detectable(J, g.seg, hypothesis) if dof > 0 else np.zeros((g.n, len(kinds)))
         cost = np.sum(r * r, axis=1)
         stats = cost / model.noise_px**2
-        dist = np.sqrt(r.reshape(g.n, len(kinds), 2) ** 2).reshape(g.n, -1)
+        dist = np.abs(r)
         for row, i in enumerate(members):
             results[i] = _result(model, dof, float(stats[row]), rho[row], float(np.sqrt(cost[row] / n_meas)),
                                  float(dist[row].max()), int(iterations[row]), bool(converged[row]),
@@ -561,4 +569,5 @@ def _result(model: NoiseModel, dof: int, stat: float, rho: np.ndarray, rms: floa
                   reason=reason, **common)
 
 
-__all__ = ["DEFAULT_ALPHA", "DEFAULT_NOISE_PX", "NoiseModel", "Result", "Track", "fit", "track_of_scene"]
+__all__ = ["DEFAULT_ALPHA", "DEFAULT_NOISE_PX", "NoiseModel", "Result", "Track", "canonical_cameras", "fit",
+           "report_float", "track_of_scene"]

@@ -23,7 +23,7 @@ from mvrank.numeric import chisquare
 from mvrank.numeric.measured import NoiseModel, fit, track_of_scene
 from mvrank.scene import parse_scene
 from mvrank.tracks_command import auc, check_set, summarise
-from mvrank.vgg import coimage, default_data_root, find_sets, line_scene, load_vgg, point_scene
+from mvrank.vgg import coimage, default_data_root, find_sets, line_scene, load_vgg, point_scene, seen_counts
 
 ROOT = default_data_root()
 SETS = find_sets(ROOT) if ROOT is not None else []
@@ -390,7 +390,7 @@ def test_verdicts_are_invariant_to_image_coordinates_and_world_frame(all_rows):
         G = np.eye(4) + 0.3 * rng.normal(size=(4, 4))
         docs = []
         for tracks, make in ((ds.point_tracks, point_scene), (ds.line_tracks, line_scene)):
-            keep = [t for t in range(len(tracks)) if (tracks[t] >= 0).sum() >= 3]
+            keep = [int(t) for t in np.flatnonzero(seen_counts(tracks) >= 3)]
             twins, _, donor = mismatched_twins(tracks, 0, 3)
             docs += [make(ds, t) for t in keep] + [make(ds, t, twins, donor=int(donor[t])) for t in keep]
         rows = [r for r in all_rows[p.name] if r.kind == "points"] + [r for r in all_rows[p.name] if r.kind == "lines"]
