@@ -296,11 +296,13 @@ def parser() -> argparse.ArgumentParser:
     d.set_defaults(run=_cmd_derive)
 
     from mvrank import import_command, tracks_command  # light: argparse only; numpy when they run
+    from mvrank.reference import commands as reference_commands  # light: the libraries load when validate runs
     from mvrank.symbolic import ideals_command  # light: argparse only; Singular is found when it runs
 
     ideals_command.add_parser(sub)
     import_command.add_parser(sub)
     tracks_command.add_parser(sub)
+    reference_commands.add_parser(sub)
 
     w = sub.add_parser("sweep", help="check a claim on many generated scenes",
                        description="Check a statement of the paper (theorem-1, lemma-1 … lemma-4, corollary-2, "

@@ -175,29 +175,30 @@ def _on_baseline(rng: random.Random, R: Matrix, t: Vector) -> Vector | None:
 
 def two_view(b: Builder) -> None:
     """Essential and fundamental matrices, E from a pose, the four-fold decomposition, the cheirality choice."""
-    for n in (8, 12, 20):
-        rng = b.rng(f"essential:{n}")
+    for n, rep in ((5, 0), (5, 1), (5, 2), (8, 0), (8, 1), (12, 0), (20, 0), (20, 1)):
+        rng = b.rng(f"essential:{n}:{rep}")
         R, t = _pose(rng)
-        Xs, x1, x2 = _pair_images(rng, R, t, n)
-        _essential_vector(b, f"{n} correspondences, generic", ["generic"], "valid", R, t, x1, x2)
+        _, x1, x2 = _pair_images(rng, R, t, n)
+        _essential_vector(b, f"{n} correspondences, generic" + (" (minimal: the five-point problem)" if n == 5 else ""),
+                          ["generic", "minimal-sample"] if n == 5 else ["generic"], "valid", R, t, x1, x2)
     rng = b.rng("essential:baseline")
     while True:
         R, t = _pose(rng, "forward")
         X0 = _on_baseline(rng, R, t)
         if X0 is not None:
             break
-    Xs, x1, x2 = _pair_images(rng, R, t, 11)
+    _, x1, x2 = _pair_images(rng, R, t, 11)
     x1, x2 = [g.image(X0), *x1], [g.image(g.apply(R, t, X0)), *x2]
     _essential_vector(b, "12 correspondences, the first on the baseline o1o2 (its images are the epipoles)",
                       ["point-on-baseline"], "valid", R, t, x1, x2)
     rng = b.rng("essential:far")
     R, t = _pose(rng)
-    Xs, x1, x2 = _pair_images(rng, R, t, 12, near=60, far=200, spread=40)
-    _essential_vector(b, "12 correspondences at depths 60–200 (baseline ≤ 1.7)", ["far-points"], "valid",
-                      R, t, x1, x2)
+    _, x1, x2 = _pair_images(rng, R, t, 12, near=100, far=300, spread=60)
+    _essential_vector(b, "12 correspondences at depths 100–300 (baseline ≤ 1.7: beyond 58 baselines)",
+                      ["far-points"], "valid", R, t, x1, x2)
     rng = b.rng("essential:rotation")
     R, t = _pose(rng, "pure-rotation")
-    Xs, x1, x2 = _pair_images(rng, R, t, 12)
+    _, x1, x2 = _pair_images(rng, R, t, 12)
     _essential_vector(b, "12 correspondences, pure rotation (T = 0: E = 0, every t̂R fits)", ["pure-rotation"],
                       "acceptable", R, t, x1, x2)
     rng = b.rng("essential:planar")
@@ -206,11 +207,14 @@ def two_view(b: Builder) -> None:
     _essential_vector(b, "12 correspondences of coplanar points (the 8-point system has a 3-D kernel)",
                       ["coplanar-points"], "acceptable", R, t, x1, x2)
 
-    for n, flags, result, kind in ((8, ["generic"], "valid", "generic"), (20, ["generic"], "valid", "generic"),
+    for n, flags, result, kind in ((7, ["generic", "minimal-sample"], "valid", "generic"),
+                                   (7, ["generic", "minimal-sample"], "valid", "generic-2"),
+                                   (8, ["generic"], "valid", "generic"), (20, ["generic"], "valid", "generic"),
                                    (12, ["coplanar-points"], "acceptable", "planar"),
                                    (12, ["pure-rotation"], "acceptable", "pure-rotation")):
         rng = b.rng(f"fundamental:{n}:{kind}")
         R, t = _pose(rng, "pure-rotation" if kind == "pure-rotation" else "generic")
+        kind = "generic" if kind.startswith("generic") else kind
         if kind == "planar":
             x1, x2, _ = _plane_pairs(rng, R, t, n)
         else:
@@ -224,7 +228,7 @@ def two_view(b: Builder) -> None:
         expected: dict[str, Any] = {"F": texts(F) if any(t) else None, "K1": texts(K1), "K2": texts(K2),
                                     "rank": {"instance": "M_p (16)", "ranks": ranks, "bound": 1}}
         if result == "valid":
-            _check(len(_design_kernel(u1, u2)) == 1, "fundamental: the 8-point kernel is not 1-D")
+            _check(len(_design_kernel(u1, u2)) == (2 if n == 7 else 1), "fundamental: the design kernel is wrong")
         b.add("fundamental", f"{n} pixel correspondences ({kind}); u = K x", flags, result,
               {"u1": u1, "u2": u2}, expected)
 
@@ -248,7 +252,8 @@ def two_view(b: Builder) -> None:
 
     cases = (("generic-1", "generic", {}, ["cheirality"]), ("generic-2", "generic", {}, ["cheirality"]),
              ("forward", "forward", {}, ["cheirality", "forward"]),
-             ("far", "generic", {"near": 60, "far": 200, "spread": 40}, ["cheirality", "far-points"]))
+             *((f"far-{k}", "generic", {"near": 100, "far": 300, "spread": 60}, ["cheirality", "far-points"])
+               for k in range(1, 5)))
     for case, kind, kw, flags in cases:
         rng = b.rng(f"relative-pose:{case}")
         R, t = _pose(rng, kind)
@@ -276,8 +281,9 @@ def _essential_vector(b: Builder, comment: str, flags: list[str], result: str, R
         _check(all(r == 1 for r in ranks), "essential: a correspondence has rank M_p ≠ 1")
     if result == "valid":
         ker = _design_kernel(x1, x2)
-        _check(len(ker) == 1 and _parallel(ker[0], [e for row in E for e in row]),
-               "essential: the 8-point kernel is not the span of t̂R")
+        _check(len(ker) == max(1, 9 - len(x1)), "essential: the design kernel has the wrong dimension")
+        if len(ker) == 1:
+            _check(_parallel(ker[0], [e for row in E for e in row]), "essential: the kernel is not the span of t̂R")
     b.add("essential", comment, flags, result, {"x1": x1, "x2": x2},
           {"E": texts(E) if any(t) else None, "rank": {"instance": "M_p (16)", "ranks": ranks, "bound": 1}})
 
@@ -491,15 +497,16 @@ def _pattern_p(m: int):
 
 def absolute_pose(b: Builder) -> None:
     """Poses from exact 2D–3D pairs (x ∝ RX + t), generic and coplanar."""
-    for n in (6, 10, 20):
-        rng = b.rng(f"absolute:{n}")
+    for n in (3, 3, 6, 10, 20):
+        rng = b.rng(f"absolute:{n}:{len(b.groups.get('absolute_pose', []))}")
         R, t = g.rotation(rng), [g.small(rng, 1), g.small(rng, 1), g.between(rng, 5, 8)]
         Xs = []
         while len(Xs) < n:
             X = [g.small(rng, 2), g.small(rng, 2), g.small(rng, 2)]
             if g.apply(R, t, X)[2] > 0:
                 Xs.append(X)
-        _pose_vector(b, f"{n} points, generic", ["generic"], R, t, Xs)
+        _pose_vector(b, f"{n} points, generic" + (" (minimal: P3P, up to four poses)" if n == 3 else ""),
+                     ["generic", "minimal-sample"] if n == 3 else ["generic"], R, t, Xs)
     for n in (4, 8):
         rng = b.rng(f"absolute:planar:{n}")
         R, t = g.rotation(rng), [g.small(rng, 1), g.small(rng, 1), g.between(rng, 5, 8)]

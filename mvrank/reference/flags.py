@@ -9,7 +9,8 @@ NOTES: dict[str, dict[str, str]] = {
                                "implementation passes; a failure here is a plain bug (a transposed matrix, a "
                                "swapped view, a sign)."},
     "minimal-sample": {"bugType": "EDGE_CASE",
-                       "description": "The fewest correspondences the problem takes (4 for a homography)."},
+                       "description": "The fewest correspondences the problem takes: 5 for E, 7 for F, 4 for a homography, 3 for "
+                                      "P3P. The solution is one of several (up to 10, 3, 1, 4): a list must contain it."},
     "point-on-baseline": {"bugType": "DEGENERATE",
                           "description": "The point lies on the baseline o_1o_2: its images are the epipoles and "
                                          "its 2-view M_p has rank 0 (Corollary 2, Fig. 2). Its epipolar constraint "
@@ -19,8 +20,9 @@ NOTES: dict[str, dict[str, str]] = {
                                           "(2)): only the third view fixes it. A triangulation that drops that "
                                           "view fails."},
     "far-points": {"bugType": "EDGE_CASE",
-                   "description": "Points at depths 60–200, the baseline at most 1.7: a hidden distance cutoff "
-                                  "(OpenCV's recoverPose discards points beyond 50 baseline units) loses them."},
+                   "description": "Points at depths 100–300, the baseline at most 1.7 (beyond 58 baselines): a "
+                                  "hidden cutoff (OpenCV's recoverPose discards points beyond 50 baseline units) "
+                                  "loses them."},
     "pure-rotation": {"bugType": "DEGENERATE",
                       "description": "T = 0: the essential matrix is zero and every t̂R fits the data; a "
                                      "homography is then R for every plane."},

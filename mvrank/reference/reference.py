@@ -9,11 +9,12 @@ dimension ≠ 1 (no unique answer).
   Π₁ = [I, 0] (eq. 15);
 - triangulate: the kernel [λ₁, 1] of M_p (Comment 1) in the frame of view 1, carried back to the world;
 - essential / fundamental / homography: the 1-D kernel of the linear system of the 2×2 minors of M_p
-  (x₂ᵀEx₁ = 0, eq. 18) or of M_p with the plane row (x̂₂Hx₁ = 0, eq. 46);
+  (x₂ᵀEx₁ = 0, eq. 18) or of M_p with the plane row (x̂₂Hx₁ = 0, eq. 46); on a larger kernel, the rational
+  solutions of the minimal problems (`mvrank.reference.minimal`: five-point E, seven-point F), else it declines;
 - decompose_essential: t spans the left kernel of E, its scale is ‖E‖²_F = 2‖t‖², and R = (cof E − t̂E)/tᵀt
   (cof(t̂R) = ttᵀR for a rotation); −t gives the twisted pair;
 - relative_pose: the member with every determined depth positive;
-- absolute_pose: the 1-D kernel of x̂(PX) = 0 (P = s[R | t], s² = ‖first row of the 3×3 part‖²), or for points on
+- absolute_pose: P3P's rational solutions for three points (`minimal.p3p`); the 1-D kernel of x̂(PX) = 0 (P = s[R | t], s² = ‖first row of the 3×3 part‖²), or for points on
   the plane Z = 0 the homography s[r₁ r₂ t];
 - trifocal: T_i = a_ib₄ᵀ − a₄b_iᵀ for cameras in the frame of view 1 (`mvrank.symbolic.classical.trifocal`).
 """
@@ -29,6 +30,7 @@ from mvrank.linalg import Matrix, Vector, cross, det3, matmul, matvec, transpose
 from mvrank.matrix import m_l, m_lp, m_p
 from mvrank.numeric.rank import exact_rank
 from mvrank.reference.exact import dotq, kernel, qarray, rational_sqrt, sq
+from mvrank.reference.minimal import five_point, p3p, seven_point
 from mvrank.symbolic.classical import trifocal as classical_trifocal
 
 Q = flint.fmpq
@@ -93,20 +95,32 @@ def triangulate(cameras: Any, x: Any) -> list | None:
 
 # --- two views --------------------------------------------------------------------------------------------------------
 
-def _bilinear_kernel(x1: Any, x2: Any) -> Matrix | None:
-    rows = [[b[i] * a[j] for i in range(3) for j in range(3)]
+def _epipolar_rows(x1: Any, x2: Any) -> list[list[flint.fmpq]]:
+    """The rows of x₂ᵀEx₁ = 0 in the entries of E, row-major (the 2×2 minors of M_p, eq. 18)."""
+    return [[b[i] * a[j] for i in range(3) for j in range(3)]
             for a, b in ((_h(a), _h(b)) for a, b in zip(qarray(x1), qarray(x2), strict=True))]
-    ker = kernel(rows)
-    return _matrix(ker[0]) if len(ker) == 1 else None
+
+
+def _fits(rows: list, F: Matrix) -> bool:
+    return all(sum((r[k] * F[k // 3][k % 3] for k in range(9)), Q(0)) == 0 for r in rows)
 
 
 def essential(x1: Any, x2: Any) -> list:
-    E = _bilinear_kernel(x1, x2)
-    return [] if E is None else [E]
+    rows = _epipolar_rows(x1, x2)
+    ker = kernel(rows)
+    if len(ker) == 1:
+        return [_matrix(ker[0])]
+    if len(rows) < 5:
+        return []
+    return [E for E in five_point(rows[:5]) if _fits(rows, E)]
 
 
 def fundamental(u1: Any, u2: Any) -> list:
-    return essential(u1, u2)
+    rows = _epipolar_rows(u1, u2)
+    ker = kernel(rows)
+    if len(ker) == 1:
+        return [_matrix(ker[0])]
+    return seven_point(rows) if len(ker) == 2 else []
 
 
 def essential_from_pose(R: Any, t: Any) -> Matrix:
@@ -173,6 +187,8 @@ def homography(x1: Any, x2: Any) -> Matrix | None:
 
 def absolute_pose(X: Any, x: Any) -> list:
     Xs, xs = qarray(X), [_h(v) for v in qarray(x)]
+    if len(Xs) == 3:
+        return p3p(Xs, xs)
     if all(P[2] == 0 for P in Xs):
         return _planar_pose(Xs, xs)
     rows = []

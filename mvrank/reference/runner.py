@@ -226,3 +226,33 @@ def validate(target: Target, docs: list[dict[str, Any]], families: Iterable[str]
             for f, t, v in tqdm(todo, desc=f"validate {target.name}", unit="vector", file=sys.stderr,
                                 disable=not progress, delay=1.0, leave=False)]
     return Report(target, [d for d in docs if not families or d["family"] in set(families)], rows)
+
+
+def markdown(reports: list[Report]) -> str:
+    """One Markdown table: a row per family, task and flag, a column per target (passed / **failed** / n/a)."""
+    keys: list[tuple[str, str, str]] = []
+    cells: dict[tuple[str, str, str, int], dict[str, int]] = {}
+    for i, rep in enumerate(reports):
+        for c in rep.counts():
+            k = (c["family"], c["task"], c["flag"])
+            if k not in keys:
+                keys.append(k)
+            cells[(*k, i)] = c
+    names = [f"{r.target.name} {r.target.version}".strip() for r in reports]
+    lines = ["| family | task | flag | " + " | ".join(names) + " |",
+             "|---|---|---|" + "---|" * len(reports)]
+    for k in keys:
+        row = []
+        for i in range(len(reports)):
+            c = cells.get((*k, i))
+            if c is None or c["passed"] + c["failed"] == 0:
+                row.append("n/a")
+            else:
+                row.append(f"{c['passed']} pass" + (f", **{c['failed']} fail**" if c["failed"] else ""))
+        lines.append(f"| {k[0]} | `{k[1]}` | {k[2]} | " + " | ".join(row) + " |")
+    totals = []
+    for rep in reports:
+        t = Counter(r.judgement.outcome for r in rep.rows)
+        totals.append(f"{t['passed']} pass, {t['failed']} fail, {t['not-applicable']} n/a")
+    lines.append("| **all** | | | " + " | ".join(totals) + " |")
+    return "\n".join(lines)
