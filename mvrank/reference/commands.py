@@ -43,7 +43,8 @@ def add_parser(sub: Any) -> None:
                    help="your implementation: a module, object or dict offering protocol tasks by name (essential, "
                         "triangulate, …), or one function named as a task (see mvrank.reference.protocol)")
     w.add_argument("--families", nargs="+", choices=FAMILIES, metavar="F", help="only these families")
-    w.add_argument("--vectors", metavar="DIR", help="read the corpus from DIR (mvrank vectors) instead of generating it")
+    w.add_argument("--vectors", metavar="DIR",
+                   help="read the corpus from DIR (written by mvrank vectors) instead of generating it")
     w.add_argument("--seed", type=int, default=0, metavar="S", help="seed of the generated corpus (default 0)")
     w.add_argument("--json", action="store_true", help="print the mvrank-validate/1 report(s) as JSON")
     w.add_argument("--markdown", action="store_true",

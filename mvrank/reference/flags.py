@@ -9,8 +9,9 @@ NOTES: dict[str, dict[str, str]] = {
                                "implementation passes; a failure here is a plain bug (a transposed matrix, a "
                                "swapped view, a sign)."},
     "minimal-sample": {"bugType": "EDGE_CASE",
-                       "description": "The fewest correspondences the problem takes: 5 for E, 7 for F, 4 for a homography, 3 for "
-                                      "P3P. The solution is one of several (up to 10, 3, 1, 4): a list must contain it."},
+                       "description": "The fewest correspondences the problem takes: 5 for E, 7 for F, 4 for a "
+                                      "homography, 3 for P3P. The true solution is one of up to 10, 3, 1, 4: a "
+                                      "returned list must contain it."},
     "point-on-baseline": {"bugType": "DEGENERATE",
                           "description": "The point lies on the baseline o_1o_2: its images are the epipoles and "
                                          "its 2-view M_p has rank 0 (Corollary 2, Fig. 2). Its epipolar constraint "

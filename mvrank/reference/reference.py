@@ -14,8 +14,8 @@ dimension ≠ 1 (no unique answer).
 - decompose_essential: t spans the left kernel of E, its scale is ‖E‖²_F = 2‖t‖², and R = (cof E − t̂E)/tᵀt
   (cof(t̂R) = ttᵀR for a rotation); −t gives the twisted pair;
 - relative_pose: the member with every determined depth positive;
-- absolute_pose: P3P's rational solutions for three points (`minimal.p3p`); the 1-D kernel of x̂(PX) = 0 (P = s[R | t], s² = ‖first row of the 3×3 part‖²), or for points on
-  the plane Z = 0 the homography s[r₁ r₂ t];
+- absolute_pose: P3P's rational solutions for three points (`minimal.p3p`); the 1-D kernel of x̂(PX) = 0
+  (P = s[R | t], s² = ‖first row of the 3×3 part‖²); for points on the plane Z = 0 the homography s[r₁ r₂ t];
 - trifocal: T_i = a_ib₄ᵀ − a₄b_iᵀ for cameras in the frame of view 1 (`mvrank.symbolic.classical.trifocal`).
 """
 
