@@ -183,7 +183,7 @@ def test_declining_a_valid_vector_fails_and_an_acceptable_one_passes(docs):
 
 
 def test_a_singular_h_on_collinear_points_fails(docs):
-    fam, v = _vector(docs, "homography", "collinear-points")
+    _, v = _vector(docs, "homography", "collinear-points")
     rank_one = np.outer([1.0, 2.0, 3.0], [0.5, -1.0, 2.0])
     j = judge("homography", v, rank_one)
     assert j.outcome == "failed" and "singular H" in j.reason
@@ -282,7 +282,7 @@ def test_assert_rank_conditions_exact_float_and_noise():
     t1, t2 = [_proj(P, X) for P in _CAMS], [_proj(P, Y) for P in _CAMS]
     reports = assert_rank_conditions(_CAMS, [t1, t2, {0: t1[0], 2: t1[2]}, [t1[0], None, t1[2]]])
     assert [r["verdict"] for r in reports] == ["holds"] * 4 and reports[0]["exact"]
-    with pytest.raises(AssertionError, match="track 1 .*violated.*rank=2"):
+    with pytest.raises(AssertionError, match=r"track 1 .*violated.*rank=2"):
         assert_rank_conditions(_CAMS, [t1, [t1[0], t2[1], t1[2]]])
     fc = np.array(_CAMS, dtype=float)
     assert_rank_conditions(fc, [np.array(t1, float), np.array(t2, float)])
@@ -328,7 +328,7 @@ def test_documented_example_runs_the_numpy_reference(case):
 
 def test_check_case_fails_with_evidence_and_skips_what_is_not_offered():
     case = next(c for c in reference_cases(families=["planes"]) if "h33-zero" in c.vector["flags"])
-    with pytest.raises(AssertionError, match="h33-zero.*ZeroDivisionError|h33-zero.*declined"):
+    with pytest.raises(AssertionError, match=r"h33-zero.*(ZeroDivisionError|declined)"):
         check_case(BROKEN["h33_normalised"], case)
     tri = reference_cases(families=["structure"])[0]
     with pytest.raises(pytest.skip.Exception, match="offers no triangulate"):

@@ -240,6 +240,22 @@ def two_view(b: Builder) -> None:
               "valid", {"R": R, "t": t}, {"E": texts(E)})
 
     for case, kind in (("generic-1", "generic"), ("generic-2", "generic"), ("forward", "forward")):
+        rng = b.rng(f"from-cameras:{case}")
+        R, t = _pose(rng, kind)
+        W = (g.rotation(rng), g.translation(rng, 3))
+        K1, K2 = _intrinsics(rng), _intrinsics(rng)
+        (P1, P2) = (matmul(K, P) for K, P in zip((K1, K2), _world_cameras([(R, t)], W), strict=True))
+        F = matmul(matmul(transpose(inverse(K2)), g.essential(R, t)), inverse(K1))
+        Xw = [g.point_in_front(rng, [(R, t)]) for _ in range(4)]
+        for X in Xw:  # the images of a few points satisfy u₂ᵀFu₁ = 0 (eq. 18 through K)
+            Xh = _world_point(W, X)
+            u1, u2 = matvec(P1, Xh), matvec(P2, Xh)
+            _check(sum((u2[i] * F[i][j] * u1[j] for i in range(3) for j in range(3)), Q(0)) == 0,
+                   "fundamental_from_cameras: u₂ᵀFu₁ ≠ 0")
+        b.add("fundamental_from_cameras", f"F of two pixel cameras K_i[R_i | t_i] in a random world frame, {kind} "
+              "motion", [kind], "valid", {"P1": P1, "P2": P2}, {"F": texts(F), "K1": texts(K1), "K2": texts(K2)})
+
+    for case, kind in (("generic-1", "generic"), ("generic-2", "generic"), ("forward", "forward")):
         rng = b.rng(f"decompose:{case}")
         R, t = _pose(rng, kind)
         E = g.essential(R, t)
@@ -409,6 +425,11 @@ def _world_cameras(poses: list, W: tuple) -> list[Matrix]:
         Rc, tc = g.compose(R, t, Rw, tw)
         out.append(g.camera_matrix(Rc, tc))
     return out
+
+
+def _world_point(W: tuple, X1: Vector) -> Vector:
+    """The homogeneous world point [Rᵀ(X₁ − t); 1] of a point X₁ in the coordinates of view 1 (W: world → view 1)."""
+    return [*g.apply(*g.inverse_pose(*W), X1), Q(1)]
 
 
 def _kernel_point(xh: list[Vector], poses: list, W: tuple) -> tuple[list, int]:

@@ -212,6 +212,11 @@ def _from_pose(exp, inp, tol, result, answer):
     return _verdict(sine(E, parse(exp["E"])), tol, "sine to t̂R", answer)
 
 
+def _from_cameras(exp, inp, tol, result, answer):
+    F = _shape(answer, (3, 3), "F")
+    return _verdict(sine(F, parse(exp["F"])), tol, "sine to K₂⁻ᵀt̂RK₁⁻¹", answer)
+
+
 def _decompose(exp, inp, tol, result, answer):
     members = [_pose(p) for p in _members(answer)]
     worst = 0.0
@@ -294,6 +299,7 @@ def _track(exp, inp, tol, result, answer):
 
 
 _JUDGES = {"essential": _essential, "fundamental": _fundamental, "essential_from_pose": _from_pose,
+           "fundamental_from_cameras": _from_cameras,
            "decompose_essential": _decompose, "relative_pose": _relative, "homography": _homography,
            "triangulate": _triangulate, "absolute_pose": _absolute, "trifocal": _trifocal,
            "point_track": _track, "line_track": _track, "point_on_line_track": _track}

@@ -78,6 +78,12 @@ def essential_from_pose(R: Any, t: Any) -> np.ndarray:
     return hat(t) @ np.asarray(R, float)
 
 
+def fundamental_from_cameras(P1: Any, P2: Any) -> np.ndarray:
+    H = np.linalg.inv(np.vstack([np.asarray(P1, float), [0, 0, 0, 1]]))
+    B = np.asarray(P2, float) @ H  # [A | a] with P₁H = [I | 0]
+    return hat(B[:, 3]) @ B[:, :3]
+
+
 def decompose_essential(E: Any) -> list:
     U, _, Vt = np.linalg.svd(np.asarray(E, float))
     U, Vt = U * np.sign(np.linalg.det(U)), Vt * np.sign(np.linalg.det(Vt))

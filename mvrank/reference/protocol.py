@@ -24,6 +24,7 @@ Tasks (family → task(signature) → answer):
     two-view       essential(x1, x2)              -> list of 3×3 E          x1, x2: N×2 normalised
                    fundamental(u1, u2)            -> list of 3×3 F          u1, u2: N×2 pixels; u₂ᵀF u₁ = 0
                    essential_from_pose(R, t)      -> 3×3 E                  E = t̂R
+                   fundamental_from_cameras(P1, P2) -> 3×3 F                P_i = K_i[R_i | t_i] (pixels)
                    decompose_essential(E)         -> list of (R, t)         the four (R, t) with t̂R ∝ E
                    relative_pose(E, x1, x2)       -> (R, t)                 the member with points in front
     planes         homography(x1, x2)             -> 3×3 H                  x₂ ∝ H x₁ (eqs. 45–47)
@@ -60,6 +61,8 @@ TASKS: dict[str, Task] = {t.name: t for t in (
     Task("fundamental", "two-view", ("u1", "u2"), "list of 3×3",
          "fundamental matrices F = K₂⁻ᵀ t̂R K₁⁻¹ with u₂ᵀFu₁ = 0 from N ≥ 7 pixel correspondences"),
     Task("essential_from_pose", "two-view", ("R", "t"), "3×3", "E = t̂R (eq. 18) for X₂ = R X₁ + t"),
+    Task("fundamental_from_cameras", "two-view", ("P1", "P2"), "3×3",
+         "F with u₂ᵀFu₁ = 0 for the images u_i ∝ P_iX of every X: F = [a]ₓA for P₂H = [A | a], P₁H = [I | 0]"),
     Task("decompose_essential", "two-view", ("E",), "list of (R, t)",
          "the four (R, t) with t̂R ∝ E: (R, ±t) and (R_t(π)R, ±t)"),
     Task("relative_pose", "two-view", ("E", "x1", "x2"), "(R, t)",

@@ -11,6 +11,7 @@ dimension ≠ 1 (no unique answer).
 - essential / fundamental / homography: the 1-D kernel of the linear system of the 2×2 minors of M_p
   (x₂ᵀEx₁ = 0, eq. 18) or of M_p with the plane row (x̂₂Hx₁ = 0, eq. 46); on a larger kernel, the rational
   solutions of the minimal problems (`mvrank.reference.minimal`: five-point E, seven-point F), else it declines;
+- fundamental_from_cameras: F = [a]ₓA for the second camera [A | a] in the frame of the first (eqs. 15, 18);
 - decompose_essential: t spans the left kernel of E, its scale is ‖E‖²_F = 2‖t‖², and R = (cof E − t̂E)/tᵀt
   (cof(t̂R) = ttᵀR for a rotation); −t gives the twisted pair;
 - relative_pose: the member with every determined depth positive;
@@ -125,6 +126,11 @@ def fundamental(u1: Any, u2: Any) -> list:
 
 def essential_from_pose(R: Any, t: Any) -> Matrix:
     return matmul(hat(qarray(t)), qarray(R))
+
+
+def fundamental_from_cameras(P1: Any, P2: Any) -> Matrix:
+    (motion,), _ = _motions([P1, P2])
+    return matmul(hat(motion.T), motion.R)
 
 
 def decompose_essential(E: Any) -> list:

@@ -185,12 +185,12 @@ class Report:
 
     def table(self) -> str:
         """The text report: one line per family/task/flag, then every failure with its evidence."""
-        head = f"{'family':<16}{'task':<22}{'flag':<26}{'passed':>7}{'failed':>7}{'n/a':>5}"
+        head = f"{'family':<16}{'task':<26}{'flag':<26}{'passed':>7}{'failed':>7}{'n/a':>5}"
         lines = [f"target {self.target.name} {self.target.version}".rstrip()
                  + (f" — unavailable: {self.target.missing}" if self.target.missing else ""), head,
                  "-" * len(head)]
         for c in self.counts():
-            lines.append(f"{c['family']:<16}{c['task']:<22}{c['flag']:<26}{c['passed']:>7}{c['failed']:>7}"
+            lines.append(f"{c['family']:<16}{c['task']:<26}{c['flag']:<26}{c['passed']:>7}{c['failed']:>7}"
                          f"{c['not_applicable']:>5}")
         totals = Counter(r.judgement.outcome for r in self.rows)
         lines.append(f"total: {totals['passed']} passed, {totals['failed']} failed, "

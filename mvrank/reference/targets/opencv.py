@@ -49,6 +49,7 @@ from mvrank.reference.protocol import NotApplicable
 NAME = "opencv"
 
 NOT_APPLICABLE: dict[str, str] = {
+    "fundamental_from_cameras": "OpenCV has no function giving F from two camera matrices.",
     "essential_from_pose": "OpenCV has no function composing E = t̂R from a pose.",
     "trifocal": "OpenCV has no trifocal tensor.",
     "point_track": "OpenCV has no test of whether image points in m views are of one 3-D point.",

@@ -44,6 +44,7 @@ import poselib
 NAME = "poselib"
 
 NOT_APPLICABLE: dict[str, str] = {
+    "fundamental_from_cameras": "PoseLib has no function giving F from two camera matrices.",
     "essential_from_pose": "PoseLib does not expose an essential-from-pose function in Python.",
     "decompose_essential": "PoseLib does not expose motion_from_essential (essential decomposition) in Python.",
     "relative_pose": "PoseLib exposes no pose-from-given-E function (only estimators from correspondences).",

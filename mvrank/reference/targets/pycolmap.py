@@ -44,6 +44,7 @@ from mvrank.reference.protocol import NotApplicable
 NAME = "pycolmap"
 
 NOT_APPLICABLE: dict[str, str] = {
+    "fundamental_from_cameras": "pycolmap exposes no function giving F from two camera matrices.",
     "decompose_essential": "pycolmap does not expose COLMAP's DecomposeEssentialMatrix (only the cheirality-selected "
                            "pose, offered as relative_pose).",
     "trifocal": "pycolmap has no trifocal tensor.",
