@@ -73,3 +73,20 @@ BROKEN = {"transposed_essential": transposed_essential, "float32_inputs": float3
           "sign_flipped_t": sign_flipped_t, "drops_a_view": drops_a_view, "h33_normalised": h33_normalised,
           "always_true": always_true, "always_false": always_false, "swapped_trifocal": swapped_trifocal,
           "two_of_four": two_of_four}
+
+
+def _c2w_xyzw(R, t):
+    from mvrank.reference.conventions import Conventions
+
+    return Conventions("camera-to-world", "xyzw").pose_in(R, t)
+
+
+# a correct implementation that speaks camera-to-world poses with xyzw quaternions (not broken: mapped)
+camera_to_world_xyzw = SimpleNamespace(
+    NAME="c2w", version=lambda: "0",
+    relative_pose=lambda E, x1, x2: (lambda p: None if p is None else _c2w_xyzw(*p))(good.relative_pose(E, x1, x2)),
+    absolute_pose=lambda X, x: [_c2w_xyzw(R, t) for R, t in good.absolute_pose(X, x)],
+    decompose_essential=lambda E: [_c2w_xyzw(R, t) for R, t in good.decompose_essential(E)],
+    essential_from_pose=lambda q, c: good.essential_from_pose(
+        *(lambda Rc: (Rc.T, -Rc.T @ np.asarray(c, float)))(
+            __import__("mvrank.reference.conventions", fromlist=["x"]).quaternion_to_matrix(q[3], q[0], q[1], q[2]))))

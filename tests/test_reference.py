@@ -341,3 +341,32 @@ def test_protocol_documents_every_task():
     for name in TASKS:
         assert name in (protocol.__doc__ or ""), name
     assert sys.modules["mvrank.reference.protocol"] is protocol
+
+
+def test_conventions_are_mapped_not_assumed(docs, capsys):
+    """A correct camera-to-world / xyzw implementation passes with --poses/--rotation and fails without them."""
+    from mvrank.reference.conventions import Conventions, matrix_to_quaternion, quaternion_to_matrix
+
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        q = rng.normal(size=4)
+        R = quaternion_to_matrix(*q)
+        assert np.allclose(R @ R.T, np.eye(3)) and np.isclose(np.linalg.det(R), 1)
+        assert np.allclose(quaternion_to_matrix(*matrix_to_quaternion(R)), R, atol=1e-14)
+        c = Conventions("world-to-camera", "rotvec")
+        assert np.allclose(c.rotation_out(c.rotation_in(R)), R, atol=1e-13)
+    fams = ["two-view", "absolute-pose"]
+    spec = "broken_targets:camera_to_world_xyzw"
+
+    def failures(*flags):
+        main(["validate", "--callable", spec, "--families", *fams, "--json", *flags])
+        rows = json.loads(capsys.readouterr().out)["results"]
+        return [r for r in rows if r["outcome"] == "failed"], [r for r in rows if r["outcome"] == "passed"]
+
+    failed, passed = failures("--poses", "camera-to-world", "--rotation", "xyzw")
+    assert len(passed) >= 10  # the pose tasks; only the minimal samples, which the NumPy reference declines, fail
+    assert failed and all("minimal-sample" in r["flags"] and r["reason"].startswith("declined") for r in failed)
+    failed, passed = failures()
+    assert not passed and any("malformed answer: R has shape (4,)" in r["reason"] for r in failed)
+    assert main(["validate", "exact", "--poses", "camera-to-world"]) == 2
+    assert "describe a --callable" in capsys.readouterr().err

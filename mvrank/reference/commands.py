@@ -4,7 +4,8 @@
 ``vectors.schema.json`` (`mvrank.reference.corpus`); the same seed gives byte-identical files.
 
 ``mvrank validate [TARGET …] [--callable MODULE[:ATTR]] [--families F …] [--vectors DIR] [--seed S] [--json]
-[--markdown] [--out FILE]`` runs each target (``opencv``, ``pycolmap``, ``poselib``, ``exact``, or a callable of
+[--markdown] [--out FILE] [--poses world-to-camera|camera-to-world] [--rotation matrix|matrix-rows|wxyz|xyzw|rotvec]``
+runs each target (``opencv``, ``pycolmap``, ``poselib``, ``exact``, or a callable of
 the protocol, `mvrank.reference.protocol`) on every vector and prints, per family, task and flag, how many passed,
 failed and were not applicable, then every failure with its evidence. Exit status 0 when no vector failed, 1 when
 some did, 2 on bad usage or a bad corpus file. A library that is not installed is reported with the reason and
@@ -19,6 +20,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from mvrank.reference.conventions import POSES, ROTATIONS
 from mvrank.reference.protocol import FAMILIES
 
 
@@ -42,6 +44,11 @@ def add_parser(sub: Any) -> None:
     w.add_argument("--callable", dest="callables", action="append", default=[], metavar="MODULE[:ATTR]",
                    help="your implementation: a module, object or dict offering protocol tasks by name (essential, "
                         "triangulate, …), or one function named as a task (see mvrank.reference.protocol)")
+    w.add_argument("--poses", choices=POSES, default="world-to-camera",
+                   help="how the --callable writes poses (default world-to-camera: X_cam = R X + t)")
+    w.add_argument("--rotation", choices=ROTATIONS, default="matrix",
+                   help="how the --callable writes rotations: matrix (column vectors), matrix-rows (row vectors), "
+                        "wxyz / xyzw quaternions, rotvec (axis·angle)")
     w.add_argument("--families", nargs="+", choices=FAMILIES, metavar="F", help="only these families")
     w.add_argument("--vectors", metavar="DIR",
                    help="read the corpus from DIR (written by mvrank vectors) instead of generating it")
@@ -118,8 +125,16 @@ def _cmd_validate(args: argparse.Namespace) -> int:
             print(f"mvrank validate: unknown target {t!r}: use opencv, pycolmap, poselib, exact, or "
                   "--callable MODULE[:ATTR]", file=sys.stderr)
             return 2
+    from mvrank.reference.conventions import Conventions
+
+    conventions = Conventions(args.poses, args.rotation)
+    if not conventions.is_protocol and not args.callables:
+        print("mvrank validate: --poses / --rotation describe a --callable (the library targets map their own)",
+              file=sys.stderr)
+        return 2
     try:
-        targets = [runner.load_target(s) for s in specs]
+        targets = [runner.load_target(s) for s in args.targets] + [runner.load_target(s, conventions)
+                                                                     for s in args.callables]
     except runner.TargetError as exc:
         print(f"mvrank validate: {exc}", file=sys.stderr)
         return 2

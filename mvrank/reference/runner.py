@@ -23,6 +23,7 @@ from typing import Any
 
 import numpy as np
 
+from mvrank.reference.conventions import Conventions
 from mvrank.reference.exact import fractions, parse
 from mvrank.reference.judge import ALWAYS_JUDGED, Judgement, declined, judge, render
 from mvrank.reference.protocol import FAMILIES, TASKS, NotApplicable
@@ -45,6 +46,7 @@ class Target:
     exact: bool = False
     not_applicable: dict[str, str] = field(default_factory=dict)
     missing: str | None = None  # the reason the whole target is unavailable (library not installed)
+    conventions: Conventions = field(default_factory=Conventions)
 
     def reason(self, task: str) -> str:
         if self.missing:
@@ -64,8 +66,13 @@ def _from_object(name: str, obj: Any) -> Target:
                   bool(get("MVRANK_EXACT")), dict(get("NOT_APPLICABLE") or {}))
 
 
-def load_target(spec: str) -> Target:
-    """``opencv`` / ``pycolmap`` / ``poselib`` / ``exact``, or ``module:attribute`` / ``module`` (a callable)."""
+def load_target(spec: str, conventions: Conventions | None = None) -> Target:
+    """``opencv`` / ``pycolmap`` / ``poselib`` / ``exact``, or ``module:attribute`` / ``module`` (a callable).
+
+    `conventions` (a callable's way of writing poses and rotations) apply to a callable only: the library
+    adapters map their library's conventions themselves."""
+    if conventions is not None and not conventions.is_protocol and (spec in LIBRARIES or spec == "exact"):
+        raise TargetError(f"{spec}: --poses / --rotation describe a --callable; the {spec} target maps its own")
     if spec in LIBRARIES:
         try:
             module = importlib.import_module(f"mvrank.reference.targets.{spec}")
@@ -84,7 +91,12 @@ def load_target(spec: str) -> Target:
         if not hasattr(obj, part):
             raise TargetError(f"--callable {spec}: {module_name} has no attribute {attr!r}")
         obj = getattr(obj, part)
-    return _from_object(spec, obj)
+    target = _from_object(spec, obj)
+    if conventions is not None and not conventions.is_protocol:
+        if target.exact:
+            raise TargetError(f"--callable {spec}: an exact target (MVRANK_EXACT) takes the protocol's conventions")
+        target.conventions = conventions
+    return target
 
 
 def _arguments(task: str, vector: dict[str, Any], exact: bool) -> list[Any]:
@@ -129,7 +141,7 @@ def run_vector(target: Target, family: str, task: str, vector: dict[str, Any],
         if key is not None and key in cache:  # type: ignore[operator]
             answer = cache[key]  # type: ignore[index]
         else:
-            answer = target.tasks[task](*args)
+            answer = target.conventions.wrap(task, target.tasks[task])(*args)
             if key is not None:
                 cache[key] = answer  # type: ignore[index]
     except NotApplicable as exc:
@@ -177,6 +189,7 @@ class Report:
     def to_json(self) -> dict[str, Any]:
         return {"format": REPORT_FORMAT,
                 "target": {"name": self.target.name, "version": self.target.version, "exact": self.target.exact,
+                           "poses": self.target.conventions.poses, "rotation": self.target.conventions.rotation,
                            "available": self.target.missing is None, "reason": self.target.missing},
                 "corpus": [{"family": d["family"], "version": d["version"], "seed": d["seed"],
                             "numberOfTests": d["numberOfTests"]} for d in self.corpus],
