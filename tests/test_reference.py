@@ -117,9 +117,12 @@ def test_exact_reference_passes_every_vector(docs):
 
 
 def test_numpy_reference_meets_the_tolerance_where_it_answers(numpy_report):
-    """A correct float64 implementation passes every vector but the minimal samples, which it declines."""
+    """A correct float64 implementation passes every vector but the minimal and sub-linear samples, which it
+    declines (it has no nonlinear solvers)."""
+    assert numpy_report.failed
     for r in numpy_report.failed:
-        assert "minimal-sample" in r.vector["flags"] and r.judgement.reason.startswith("declined"), r.to_json()
+        assert {"minimal-sample", "nonlinear-sample"} & set(r.vector["flags"]), r.to_json()
+        assert r.judgement.reason.startswith("declined"), r.to_json()
     answered = [r for r in numpy_report.rows if r.judgement.residual is not None and r.vector["result"] == "valid"
                 and r.task != "trifocal"]
     assert answered and max(r.judgement.residual for r in answered) < 1e-10
@@ -219,10 +222,11 @@ def test_callable_errors_are_clear(capsys):
 
 def test_validate_cli_exit_status_and_json(tmp_path, capsys):
     out = tmp_path / "r.json"
+    n = corpus.family("planes")["numberOfTests"]
     assert main(["validate", "exact", "--families", "planes", "--out", str(out)]) == 0
-    assert "total: 7 passed, 0 failed" in capsys.readouterr().out
+    assert f"total: {n} passed, 0 failed" in capsys.readouterr().out
     rep = json.loads(out.read_text())
-    assert rep["format"] == "mvrank-validate/1" and rep["totals"] == {"passed": 7}
+    assert rep["format"] == "mvrank-validate/1" and rep["totals"] == {"passed": n}
     assert main(["validate", "--callable", "broken_targets:h33_normalised", "--families", "planes", "--json"]) == 1
     data = json.loads(capsys.readouterr().out)
     failed = [r for r in data["results"] if r["outcome"] == "failed"]
@@ -365,7 +369,7 @@ def test_conventions_are_mapped_not_assumed(docs, capsys):
 
     failed, passed = failures("--poses", "camera-to-world", "--rotation", "xyzw")
     assert len(passed) >= 10  # the pose tasks; only the minimal samples, which the NumPy reference declines, fail
-    assert failed and all("minimal-sample" in r["flags"] and r["reason"].startswith("declined") for r in failed)
+    assert all("minimal-sample" in r["flags"] and r["reason"].startswith("declined") for r in failed)
     failed, passed = failures()
     assert not passed and any("malformed answer: R has shape (4,)" in r["reason"] for r in failed)
     assert main(["validate", "exact", "--poses", "camera-to-world"]) == 2

@@ -175,12 +175,15 @@ def _on_baseline(rng: random.Random, R: Matrix, t: Vector) -> Vector | None:
 
 def two_view(b: Builder) -> None:
     """Essential and fundamental matrices, E from a pose, the four-fold decomposition, the cheirality choice."""
-    for n, rep in ((5, 0), (5, 1), (5, 2), (8, 0), (8, 1), (12, 0), (20, 0), (20, 1)):
+    for n, rep in ((n, r) for n in (5, 6, 8, 12, 20) for r in range(4 if n == 5 else 2)):
         rng = b.rng(f"essential:{n}:{rep}")
         R, t = _pose(rng)
         _, x1, x2 = _pair_images(rng, R, t, n)
-        _essential_vector(b, f"{n} correspondences, generic" + (" (minimal: the five-point problem)" if n == 5 else ""),
-                          ["generic", "minimal-sample"] if n == 5 else ["generic"], "valid", R, t, x1, x2)
+        _essential_vector(b, f"{n} correspondences, generic" + (" (minimal: the five-point problem)" if n == 5 else
+                                                                 " (below the 8 of the linear algorithm)" if n < 8
+                                                                 else ""),
+                          ["generic", "minimal-sample"] if n == 5 else ["generic", "nonlinear-sample"] if n < 8
+                          else ["generic"], "valid", R, t, x1, x2)
     rng = b.rng("essential:baseline")
     while True:
         R, t = _pose(rng, "forward")
@@ -209,7 +212,10 @@ def two_view(b: Builder) -> None:
 
     for n, flags, result, kind in ((7, ["generic", "minimal-sample"], "valid", "generic"),
                                    (7, ["generic", "minimal-sample"], "valid", "generic-2"),
-                                   (8, ["generic"], "valid", "generic"), (20, ["generic"], "valid", "generic"),
+                                   (7, ["generic", "minimal-sample"], "valid", "generic-3"),
+                                   (8, ["generic"], "valid", "generic"), (8, ["generic"], "valid", "generic-2"),
+                                   (12, ["generic"], "valid", "generic"),
+                                   (20, ["generic"], "valid", "generic"), (20, ["generic"], "valid", "generic-2"),
                                    (12, ["coplanar-points"], "acceptable", "planar"),
                                    (12, ["pure-rotation"], "acceptable", "pure-rotation")):
         rng = b.rng(f"fundamental:{n}:{kind}")
@@ -349,8 +355,8 @@ def homography_of(R: Matrix, t: Vector, plane: Vector) -> Matrix:
 
 def planes(b: Builder) -> None:
     """Homographies H = R − Tπ¹/π² (45)–(47) and the planar degeneracies."""
-    for n in (4, 8, 20):
-        rng = b.rng(f"homography:{n}")
+    for n, rep in ((4, 0), (4, 1), (4, 2), (8, 0), (8, 1), (20, 0), (20, 1)):
+        rng = b.rng(f"homography:{n}" + (f":{rep}" if rep else ""))
         R, t = _pose(rng)
         x1, x2, plane = _plane_pairs(rng, R, t, n)
         _homography_vector(b, f"{n} correspondences of points on a plane" + (" (minimal)" if n == 4 else ""),
@@ -447,8 +453,8 @@ def _kernel_point(xh: list[Vector], poses: list, W: tuple) -> tuple[list, int]:
 
 def structure(b: Builder) -> None:
     """Triangulation from m views: the kernel of M_p gives the depth (Comment 1)."""
-    for m in (2, 3, 5, 8):
-        rng = b.rng(f"triangulate:{m}")
+    for m, rep in ((m, r) for m in range(2, 9) for r in range(2 if m in (2, 3) else 1)):
+        rng = b.rng(f"triangulate:{m}" + (f":{rep}" if rep else ""))
         poses, W = _rig(rng, m)
         X = g.point_in_front(rng, poses)
         _triangulate_vector(b, f"{m} views, generic", ["generic"], "valid", poses, W, X, 1)
@@ -518,7 +524,7 @@ def _pattern_p(m: int):
 
 def absolute_pose(b: Builder) -> None:
     """Poses from exact 2D–3D pairs (x ∝ RX + t), generic and coplanar."""
-    for n in (3, 3, 6, 10, 20):
+    for n in (3, 3, 3, 3, 6, 6, 10, 20):
         rng = b.rng(f"absolute:{n}:{len(b.groups.get('absolute_pose', []))}")
         R, t = g.rotation(rng), [g.small(rng, 1), g.small(rng, 1), g.between(rng, 5, 8)]
         Xs = []
@@ -528,8 +534,8 @@ def absolute_pose(b: Builder) -> None:
                 Xs.append(X)
         _pose_vector(b, f"{n} points, generic" + (" (minimal: P3P, up to four poses)" if n == 3 else ""),
                      ["generic", "minimal-sample"] if n == 3 else ["generic"], R, t, Xs)
-    for n in (4, 8):
-        rng = b.rng(f"absolute:planar:{n}")
+    for n in (4, 4, 8):
+        rng = b.rng(f"absolute:planar:{n}:{len(b.groups.get('absolute_pose', []))}")
         R, t = g.rotation(rng), [g.small(rng, 1), g.small(rng, 1), g.between(rng, 5, 8)]
         Xs = []
         while len(Xs) < n:
@@ -567,7 +573,7 @@ def three_view(b: Builder) -> None:
     from mvrank.reference.reference import trifocal_exact
 
     rng = b.rng("trifocal:rig")
-    for r in range(3):
+    for r in range(5):
         poses, W = _rig(rng, 3)
         cameras = _world_cameras(poses, W)
         T = trifocal_exact(*cameras)

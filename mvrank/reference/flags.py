@@ -12,6 +12,10 @@ NOTES: dict[str, dict[str, str]] = {
                        "description": "The fewest correspondences the problem takes: 5 for E, 7 for F, 4 for a "
                                       "homography, 3 for P3P. The true solution is one of up to 10, 3, 1, 4: a "
                                       "returned list must contain it."},
+    "nonlinear-sample": {"bugType": "EDGE_CASE",
+                         "description": "More than the minimal 5 but fewer than the 8 correspondences of the linear "
+                                        "algorithm: only the cubic constraints of E (det E = 0, 2EEᵀE − tr(EEᵀ)E = 0) "
+                                        "fix the answer."},
     "point-on-baseline": {"bugType": "DEGENERATE",
                           "description": "The point lies on the baseline o_1o_2: its images are the epipoles and "
                                          "its 2-view M_p has rank 0 (Corollary 2, Fig. 2). Its epipolar constraint "
