@@ -175,7 +175,7 @@ def _on_baseline(rng: random.Random, R: Matrix, t: Vector) -> Vector | None:
 
 def two_view(b: Builder) -> None:
     """Essential and fundamental matrices, E from a pose, the four-fold decomposition, the cheirality choice."""
-    for n, rep in ((n, r) for n in (5, 6, 8, 12, 20) for r in range(4 if n == 5 else 2)):
+    for n, rep in ((k, r) for k in (5, 6, 8, 12, 20) for r in range(4 if k == 5 else 2)):
         rng = b.rng(f"essential:{n}:{rep}")
         R, t = _pose(rng)
         _, x1, x2 = _pair_images(rng, R, t, n)
@@ -453,7 +453,7 @@ def _kernel_point(xh: list[Vector], poses: list, W: tuple) -> tuple[list, int]:
 
 def structure(b: Builder) -> None:
     """Triangulation from m views: the kernel of M_p gives the depth (Comment 1)."""
-    for m, rep in ((m, r) for m in range(2, 9) for r in range(2 if m in (2, 3) else 1)):
+    for m, rep in ((k, r) for k in range(2, 9) for r in range(2 if k in (2, 3) else 1)):
         rng = b.rng(f"triangulate:{m}" + (f":{rep}" if rep else ""))
         poses, W = _rig(rng, m)
         X = g.point_in_front(rng, poses)
