@@ -184,6 +184,11 @@ def two_view(b: Builder) -> None:
                                                                  else ""),
                           ["generic", "minimal-sample"] if n == 5 else ["generic", "nonlinear-sample"] if n < 8
                           else ["generic"], "valid", R, t, x1, x2)
+    rng = b.rng("essential:4")
+    R, t = _pose(rng)
+    _, x1, x2 = _pair_images(rng, R, t, 4)
+    _essential_vector(b, "4 correspondences: fewer than the 5 that fix E to finitely many", ["too-few-points"],
+                      "invalid", R, t, x1, x2)
     rng = b.rng("essential:baseline")
     while True:
         R, t = _pose(rng, "forward")
@@ -210,7 +215,8 @@ def two_view(b: Builder) -> None:
     _essential_vector(b, "12 correspondences of coplanar points (the 8-point system has a 3-D kernel)",
                       ["coplanar-points"], "acceptable", R, t, x1, x2)
 
-    for n, flags, result, kind in ((7, ["generic", "minimal-sample"], "valid", "generic"),
+    for n, flags, result, kind in ((6, ["too-few-points"], "invalid", "generic"),
+                                   (7, ["generic", "minimal-sample"], "valid", "generic"),
                                    (7, ["generic", "minimal-sample"], "valid", "generic-2"),
                                    (7, ["generic", "minimal-sample"], "valid", "generic-3"),
                                    (8, ["generic"], "valid", "generic"), (8, ["generic"], "valid", "generic-2"),
@@ -231,11 +237,15 @@ def two_view(b: Builder) -> None:
         E = g.essential(R, t)
         F = matmul(matmul(transpose(inverse(K2)), E), inverse(K1))
         ranks = _point_ranks(x1, x2, R, t)
-        expected: dict[str, Any] = {"F": texts(F) if any(t) else None, "K1": texts(K1), "K2": texts(K2),
+        expected: dict[str, Any] = {"F": texts(F) if any(t) and result == "valid" else None,
+                                    "K1": texts(K1), "K2": texts(K2),
                                     "rank": {"instance": "M_p (16)", "ranks": ranks, "bound": 1}}
         if result == "valid":
             _check(len(_design_kernel(u1, u2)) == (2 if n == 7 else 1), "fundamental: the design kernel is wrong")
-        b.add("fundamental", f"{n} pixel correspondences ({kind}); u = K x", flags, result,
+        if result == "invalid":
+            _check(len(_design_kernel(u1, u2)) == 3, "fundamental: 6 points do not leave a 3-D kernel")
+        b.add("fundamental", f"{n} pixel correspondences ({kind}); u = K x"
+              + ("; fewer than the 7 that fix F to finitely many" if n < 7 else ""), flags, result,
               {"u1": u1, "u2": u2}, expected)
 
     for case, kind in (("generic-1", "generic"), ("generic-2", "generic"), ("forward", "forward")):
@@ -301,13 +311,14 @@ def _essential_vector(b: Builder, comment: str, flags: list[str], result: str, R
         _check(ranks[0] == 0 and all(r == 1 for r in ranks[1:]), "essential: baseline point has rank M_p ≠ 0")
     elif any(t):
         _check(all(r == 1 for r in ranks), "essential: a correspondence has rank M_p ≠ 1")
-    if result == "valid":
+    if result != "acceptable":
         ker = _design_kernel(x1, x2)
         _check(len(ker) == max(1, 9 - len(x1)), "essential: the design kernel has the wrong dimension")
         if len(ker) == 1:
             _check(_parallel(ker[0], [e for row in E for e in row]), "essential: the kernel is not the span of t̂R")
     b.add("essential", comment, flags, result, {"x1": x1, "x2": x2},
-          {"E": texts(E) if any(t) else None, "rank": {"instance": "M_p (16)", "ranks": ranks, "bound": 1}})
+          {"E": texts(E) if any(t) and result == "valid" else None,
+           "rank": {"instance": "M_p (16)", "ranks": ranks, "bound": 1}})
 
 
 def _intrinsics(rng: random.Random) -> Matrix:
@@ -361,6 +372,11 @@ def planes(b: Builder) -> None:
         x1, x2, plane = _plane_pairs(rng, R, t, n)
         _homography_vector(b, f"{n} correspondences of points on a plane" + (" (minimal)" if n == 4 else ""),
                            ["generic", "minimal-sample"] if n == 4 else ["generic"], "valid", R, t, plane, x1, x2)
+    rng = b.rng("homography:3")
+    R, t = _pose(rng)
+    x1, x2, plane = _plane_pairs(rng, R, t, 3)
+    _homography_vector(b, "3 correspondences: fewer than the 4 that fix H", ["too-few-points"], "invalid", R, t,
+                       plane, x1, x2)
     rng = b.rng("homography:h33")
     R = g.rotation(rng)
     plane = _plane(rng)
@@ -543,9 +559,15 @@ def absolute_pose(b: Builder) -> None:
             if g.apply(R, t, X)[2] > 0:
                 Xs.append(X)
         _pose_vector(b, f"{n} coplanar points (the world plane Z = 0)", ["coplanar-points"], R, t, Xs)
+    rng = b.rng("absolute:2")
+    R, t = g.rotation(rng), [g.small(rng, 1), g.small(rng, 1), g.between(rng, 5, 8)]
+    Xs = [[g.small(rng, 2), g.small(rng, 2), g.small(rng, 2)] for _ in range(2)]
+    _pose_vector(b, "2 points: fewer than the 3 that fix the pose to finitely many", ["too-few-points"], R, t, Xs,
+                 "invalid")
 
 
-def _pose_vector(b: Builder, comment: str, flags: list[str], R: Matrix, t: Vector, Xs: list) -> None:
+def _pose_vector(b: Builder, comment: str, flags: list[str], R: Matrix, t: Vector, Xs: list,
+                 result: str = "valid") -> None:
     xs = [g.image(g.apply(R, t, X)) for X in Xs]
     W = (R, t)
     ranks = []
@@ -553,7 +575,7 @@ def _pose_vector(b: Builder, comment: str, flags: list[str], R: Matrix, t: Vecto
         # the pair as a one-view M_p against the known point: x̂(RX + t) = 0 ⇔ rank [x̂R x, x̂(RX + t)] ... (eq. 8)
         ranks.append(int(any(cross(g.homogeneous(x), g.apply(*W, X)))))
     _check(not any(ranks), "absolute pose: a pair does not satisfy x ∝ RX + t")
-    b.add("absolute_pose", comment, flags, "valid", {"X": Xs, "x": xs},
+    b.add("absolute_pose", comment, flags, result, {"X": Xs, "x": xs},
           {"R": texts(R), "t": texts(t), "reprojection": "0"})
 
 

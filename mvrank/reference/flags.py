@@ -16,6 +16,10 @@ NOTES: dict[str, dict[str, str]] = {
                          "description": "More than the minimal 5 but fewer than the 8 correspondences of the linear "
                                         "algorithm: only the cubic constraints of E (det E = 0, 2EEᵀE − tr(EEᵀ)E = 0) "
                                         "fix the answer."},
+    "too-few-points": {"bugType": "EDGE_CASE",
+                       "description": "Fewer correspondences than the problem needs for finitely many answers (4 "
+                                      "for E, 6 for F, 3 for H, 2 for a pose): the implementation must decline, not "
+                                      "return a matrix or pose (uninitialised memory, an identity pose)."},
     "point-on-baseline": {"bugType": "DEGENERATE",
                           "description": "The point lies on the baseline o_1o_2: its images are the epipoles and "
                                          "its 2-view M_p has rank 0 (Corollary 2, Fig. 2). Its epipolar constraint "

@@ -261,7 +261,8 @@ def markdown(reports: list[Report]) -> str:
             if c is None or c["passed"] + c["failed"] == 0:
                 row.append("n/a")
             else:
-                row.append(f"{c['passed']} pass" + (f", **{c['failed']} fail**" if c["failed"] else ""))
+                row.append(f"{c['passed']} pass" + (f", **{c['failed']} fail**" if c["failed"] else "")
+                           + (f" ({c['not_applicable']} n/a)" if c["not_applicable"] else ""))
         lines.append(f"| {k[0]} | `{k[1]}` | {k[2]} | " + " | ".join(row) + " |")
     totals = []
     for rep in reports:
