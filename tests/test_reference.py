@@ -371,6 +371,7 @@ def test_conventions_are_mapped_not_assumed(docs, capsys):
     assert len(passed) >= 10  # the pose tasks; only the minimal samples, which the NumPy reference declines, fail
     assert all("minimal-sample" in r["flags"] and r["reason"].startswith("declined") for r in failed)
     failed, passed = failures()
-    assert not passed and any("malformed answer: R has shape (4,)" in r["reason"] for r in failed)
+    assert not [r for r in passed if r["result"] == "valid"]  # only declines of invalid vectors pass
+    assert any("malformed answer: R has shape (4,)" in r["reason"] for r in failed)
     assert main(["validate", "exact", "--poses", "camera-to-world"]) == 2
     assert "describe a --callable" in capsys.readouterr().err

@@ -20,8 +20,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from mvrank.reference.conventions import POSES, ROTATIONS
-from mvrank.reference.protocol import FAMILIES
+from mvrank.reference.protocol import FAMILIES, POSES, ROTATIONS
 
 
 def add_parser(sub: Any) -> None:

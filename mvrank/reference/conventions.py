@@ -20,8 +20,8 @@ from typing import Any
 
 import numpy as np
 
-POSES = ("world-to-camera", "camera-to-world")
-ROTATIONS = ("matrix", "matrix-rows", "wxyz", "xyzw", "rotvec")
+from mvrank.reference.protocol import POSES, ROTATIONS
+
 POSE_TASKS = frozenset({"decompose_essential", "relative_pose", "absolute_pose"})
 
 

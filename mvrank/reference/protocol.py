@@ -84,6 +84,10 @@ TASKS: dict[str, Task] = {t.name: t for t in (
          "Lemma 3"),
 )}
 
+# how a callable may write poses and rotations (mapped by `mvrank.reference.conventions`)
+POSES: tuple[str, ...] = ("world-to-camera", "camera-to-world")
+ROTATIONS: tuple[str, ...] = ("matrix", "matrix-rows", "wxyz", "xyzw", "rotvec")
+
 FAMILIES: tuple[str, ...] = ("correspondences", "two-view", "three-view", "planes", "structure", "absolute-pose")
 
 
