@@ -113,6 +113,8 @@ def test_exact_reference_passes_every_vector(docs):
     report = runner.validate(runner.load_target("exact"), docs, progress=False)
     assert not report.failed, report.table()
     assert all(r.judgement.outcome == "passed" for r in report.rows)
+    answered = [r for r in report.rows if r.judgement.residual is not None and r.vector["result"] != "invalid"]
+    assert answered and all(r.judgement.residual == 0.0 for r in answered)  # exact answers: residual exactly 0
     assert len(report.rows) == sum(d["numberOfTests"] for d in docs)
 
 

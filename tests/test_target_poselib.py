@@ -6,61 +6,15 @@ import importlib
 
 import numpy as np
 import pytest
+from target_scene import TOL, check_metadata, hat, same_pose, same_up_to_scale, scene
 
 pytest.importorskip("poselib")
 adapter = importlib.import_module("mvrank.reference.targets.poselib")
-
-from mvrank.reference.protocol import TASKS  # noqa: E402
-
-TOL = 1e-8
-
-
-def _rotation(rng: np.random.Generator) -> np.ndarray:
-    q, r = np.linalg.qr(rng.normal(size=(3, 3)))
-    q = q @ np.diag(np.sign(np.diag(r)))
-    return q if np.linalg.det(q) > 0 else -q
-
-
-def _hat(t: np.ndarray) -> np.ndarray:
-    return np.array([[0.0, -t[2], t[1]], [t[2], 0.0, -t[0]], [-t[1], t[0], 0.0]])
-
-
-def _scene(seed: int = 7, n: int = 20):
-    rng = np.random.default_rng(seed)
-    while True:
-        R = _rotation(rng)
-        t = rng.normal(size=3)
-        t /= np.linalg.norm(t)
-        depth = rng.uniform(4.0, 8.0, size=(n, 1))
-        X = np.concatenate([rng.uniform(-0.6, 0.6, size=(n, 2)), np.ones((n, 1))], axis=1) * depth
-        X2 = X @ R.T + t
-        if np.trace(R) > 1.0 and (X2[:, 2] > 2.0).all():
-            return R, t, X, X[:, :2] / X[:, 2:], X2[:, :2] / X2[:, 2:]
-
-
-def _unit(M: np.ndarray) -> np.ndarray:
-    M = np.asarray(M, dtype=np.float64) / np.linalg.norm(M)
-    return M * np.sign(M.flat[np.argmax(np.abs(M))])
-
-
-def _same_up_to_scale(A: np.ndarray, B: np.ndarray) -> bool:
-    return bool(np.abs(_unit(A) - _unit(B)).max() < TOL)
-
-
-def _same_pose(pose, R: np.ndarray, t: np.ndarray) -> bool:
-    Rh, th = pose
-    assert Rh.shape == (3, 3) and th.shape == (3,) and Rh.dtype == np.float64 and th.dtype == np.float64
-    return bool(np.abs(Rh - R).max() < TOL and np.abs(th / np.linalg.norm(th) - t / np.linalg.norm(t)).max() < TOL
-                and th @ t > 0)
+_hat, _same_pose, _same_up_to_scale, _scene = hat, same_pose, same_up_to_scale, scene
 
 
 def test_metadata() -> None:
-    assert adapter.NAME == "poselib"
-    assert adapter.version()
-    offered = {name for name in TASKS if callable(getattr(adapter, name, None))}
-    assert offered | set(adapter.NOT_APPLICABLE) == set(TASKS)
-    assert not offered & set(adapter.NOT_APPLICABLE)
-    assert all(reason.strip() for reason in adapter.NOT_APPLICABLE.values())
+    check_metadata(adapter, "poselib")
 
 
 @pytest.mark.parametrize(("n", "seed"), [(20, 7), (5, 9)])
