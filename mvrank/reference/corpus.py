@@ -40,7 +40,7 @@ from mvrank.linalg import Matrix, Vector, cross, inverse, matmul, matvec, transp
 from mvrank.matrix import m_l, m_p, m_pl
 from mvrank.numeric.rank import exact_rank
 from mvrank.reference import geometry as g
-from mvrank.reference.exact import kernel, texts
+from mvrank.reference.exact import floats, kernel, sine_sq, texts
 from mvrank.reference.flags import NOTES
 from mvrank.reference.protocol import FAMILIES
 from mvrank.theorem import theorem_case
@@ -86,7 +86,7 @@ class Builder:
         self.groups.setdefault(task, []).append({
             "comment": comment, "flags": flags, "result": result,
             "input": {k: texts(v) if _numeric(v) else v for k, v in inputs.items()},
-            "float": {k: _floats(v) for k, v in inputs.items() if _numeric(v)},
+            "float": {k: floats(v) for k, v in inputs.items() if _numeric(v)},
             "expected": expected, "tolerance": TOLERANCE})
 
     def document(self) -> dict[str, Any]:
@@ -107,12 +107,6 @@ def _numeric(v: Any) -> bool:
     while isinstance(v, list) and v:
         v = v[0]
     return isinstance(v, flint.fmpq | flint.fmpz | int) and not isinstance(v, bool)
-
-
-def _floats(v: Any) -> Any:
-    from mvrank.reference.exact import floats
-
-    return floats(v)
 
 
 def _rank(M: Matrix, instance: str, bound: int) -> dict[str, Any]:
@@ -137,11 +131,6 @@ def _point_ranks(x1s: list[Vector], x2s: list[Vector], R: Matrix, t: Vector) -> 
 def _pair_images(rng: random.Random, R: Matrix, t: Vector, n: int, **kw: Any) -> tuple[list, list, list]:
     Xs = [g.point_in_front(rng, [(R, t)], **kw) for _ in range(n)]
     return Xs, [g.image(X) for X in Xs], [g.image(g.apply(R, t, X)) for X in Xs]
-
-
-def _essential_from_minors(R: Matrix, t: Vector) -> Matrix:
-    """E = T̂R, the bilinear form of M_p's 2×2 minors (18); checked against the kernel of the minors' design."""
-    return g.essential(R, t)
 
 
 def _design_kernel(x1s: list[Vector], x2s: list[Vector]) -> list[list[flint.fmpq]]:
@@ -298,14 +287,12 @@ def two_view(b: Builder) -> None:
 
 
 def _parallel(A: Any, B: Any) -> bool:
-    from mvrank.reference.exact import sine_sq
-
     return sine_sq(A, B) == 0
 
 
 def _essential_vector(b: Builder, comment: str, flags: list[str], result: str, R: Matrix, t: Vector,
                       x1: list, x2: list) -> None:
-    E = _essential_from_minors(R, t)
+    E = g.essential(R, t)  # t̂R, checked below against the kernel of the epipolar minors of M_p (18)
     ranks = _point_ranks(x1, x2, R, t)
     if "point-on-baseline" in flags:
         _check(ranks[0] == 0 and all(r == 1 for r in ranks[1:]), "essential: baseline point has rank M_p ≠ 0")
@@ -569,12 +556,8 @@ def absolute_pose(b: Builder) -> None:
 def _pose_vector(b: Builder, comment: str, flags: list[str], R: Matrix, t: Vector, Xs: list,
                  result: str = "valid") -> None:
     xs = [g.image(g.apply(R, t, X)) for X in Xs]
-    W = (R, t)
-    ranks = []
-    for X, x in zip(Xs, xs, strict=True):
-        # the pair as a one-view M_p against the known point: x̂(RX + t) = 0 ⇔ rank [x̂R x, x̂(RX + t)] ... (eq. 8)
-        ranks.append(int(any(cross(g.homogeneous(x), g.apply(*W, X)))))
-    _check(not any(ranks), "absolute pose: a pair does not satisfy x ∝ RX + t")
+    _check(all(not any(cross(g.homogeneous(x), g.apply(R, t, X))) for X, x in zip(Xs, xs, strict=True)),
+           "absolute pose: a pair does not satisfy x ∝ RX + t (eq. 8)")
     b.add("absolute_pose", comment, flags, result, {"X": Xs, "x": xs},
           {"R": texts(R), "t": texts(t), "reprojection": "0"})
 

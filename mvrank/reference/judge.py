@@ -20,7 +20,7 @@ from typing import Any
 
 import flint
 
-from mvrank.linalg import matmul, matvec, transpose
+from mvrank.linalg import det3, matmul, matvec, transpose
 from mvrank.reference.exact import (
     NonFinite,
     flat,
@@ -122,8 +122,7 @@ def _essential_constraints(E: list) -> float:
     tr = EEt[0][0] + EEt[1][1] + EEt[2][2]
     C = matmul(EEt, E)
     D = [[2 * C[i][j] - tr * E[i][j] for j in range(3)] for i in range(3)]
-    det = (E[0][0] * (E[1][1] * E[2][2] - E[1][2] * E[2][1]) - E[0][1] * (E[1][0] * E[2][2] - E[1][2] * E[2][0])
-           + E[0][2] * (E[1][0] * E[2][1] - E[1][1] * E[2][0]))
+    det = det3(E)
     return max(root(sq(flat(D)) / n ** 3), root(det * det / n ** 3))
 
 
@@ -132,8 +131,7 @@ def _det_ratio(H: list) -> float:
     n = sq(flat(H))
     if n == 0:
         return 0.0
-    det = (H[0][0] * (H[1][1] * H[2][2] - H[1][2] * H[2][1]) - H[0][1] * (H[1][0] * H[2][2] - H[1][2] * H[2][0])
-           + H[0][2] * (H[1][0] * H[2][1] - H[1][1] * H[2][0]))
+    det = det3(H)
     return root(det * det / n ** 3)
 
 
@@ -190,13 +188,9 @@ def _matrices(exp: dict, inp: dict, tol: float, result: str, answer: Any, key: s
                         epipolar=_epipolar(members[best], a, b), distances=dists)
     worst = 0.0
     for M in members:
-        worst = max(worst, _epipolar(M, a, b), _essential_constraints(M) if essential else _det_f(M))
+        worst = max(worst, _epipolar(M, a, b), _essential_constraints(M) if essential else _det_ratio(M))
     return _verdict(worst, tol, "worst epipolar residual / constraint of the returned matrices"
                     + (" (2EEᵀE − tr(EEᵀ)E, det E)" if essential else " (det F)"), answer)
-
-
-def _det_f(F: list) -> float:
-    return _det_ratio(F)
 
 
 def _essential(exp, inp, tol, result, answer):

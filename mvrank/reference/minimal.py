@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import flint
 
-from mvrank.linalg import Matrix, Vector, cross, inverse, matmul, matvec, transpose
+from mvrank.linalg import Matrix, Vector, cross, det3, inverse, matmul, matvec, transpose
 from mvrank.reference.exact import dotq, kernel, rational_sqrt, sq
 
 Q = flint.fmpq
@@ -38,11 +38,6 @@ def rational_roots(p: flint.fmpq_poly) -> list[flint.fmpq]:
     return sorted(set(roots))
 
 
-def _det3(M: list) -> object:
-    return (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0])
-            + M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]))
-
-
 def _mat(v: list) -> Matrix:
     return [v[0:3], v[3:6], v[6:9]]
 
@@ -54,9 +49,9 @@ def seven_point(rows: list[list[flint.fmpq]]) -> list[Matrix]:
         return []
     F1, F2 = _mat(ker[0]), _mat(ker[1])
     lam = P([0, 1])
-    cubic = _det3([[F1[i][j] + lam * F2[i][j] for j in range(3)] for i in range(3)])
+    cubic = det3([[F1[i][j] + lam * F2[i][j] for j in range(3)] for i in range(3)])
     out = [[[F1[i][j] + r * F2[i][j] for j in range(3)] for i in range(3)] for r in rational_roots(cubic)]
-    if _det3(F2) == 0:  # the root at λ = ∞
+    if det3(F2) == 0:  # the root at λ = ∞
         out.append(F2)
     return out
 
@@ -78,7 +73,7 @@ def five_point(rows: list[list[flint.fmpq]]) -> list[Matrix]:
          for i in range(3)]
     EEt = [[sum((E[i][k] * E[j][k] for k in range(3)), ctx.from_dict({})) for j in range(3)] for i in range(3)]
     tr = EEt[0][0] + EEt[1][1] + EEt[2][2]
-    eqs = [_det3(E)] + [2 * sum((EEt[i][k] * E[k][j] for k in range(3)), ctx.from_dict({})) - tr * E[i][j]
+    eqs = [det3(E)] + [2 * sum((EEt[i][k] * E[k][j] for k in range(3)), ctx.from_dict({})) - tr * E[i][j]
                         for i in range(3) for j in range(3)]
     coeffs = [e.to_dict() for e in eqs]
     A = [[Q(c.get(m, 0)) for m in _MONOMIALS] for c in coeffs]
@@ -96,7 +91,7 @@ def five_point(rows: list[list[flint.fmpq]]) -> list[Matrix]:
         a, b = poly(top), poly(bottom)
         B.append([a[k] - zp * b[k] for k in range(3)])
     out = []
-    for r in rational_roots(_det3(B)):
+    for r in rational_roots(det3(B)):
         Bz = [[Q(entry(r)) for entry in row] for row in B]
         null = kernel(Bz)
         if len(null) != 1 or null[0][2] == 0:
