@@ -377,3 +377,23 @@ def test_conventions_are_mapped_not_assumed(docs, capsys):
     assert any("malformed answer: R has shape (4,)" in r["reason"] for r in failed)
     assert main(["validate", "exact", "--poses", "camera-to-world"]) == 2
     assert "describe a --callable" in capsys.readouterr().err
+
+
+def test_readme_table_is_what_the_libraries_do_now(docs):
+    """The README's table of OpenCV / pycolmap / PoseLib results equals a fresh run (versions pinned in [test])."""
+    import re
+    from pathlib import Path
+
+    for module in ("cv2", "pycolmap", "poselib"):
+        pytest.importorskip(module)
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text("utf-8")
+    m = re.search(r"<!-- validate-table: mvrank validate (.*?) --families (.*?) --markdown -->\n(.*?)\n"
+                  r"<!-- /validate-table -->", readme, re.S)
+    assert m, "README lacks the validate-table block"
+    targets, families, table = m.group(1).split(), tuple(m.group(2).split()), m.group(3)
+    loaded = [runner.load_target(t) for t in targets]
+    header = table.splitlines()[0]
+    if not all(f"{t.name} {t.version}" in header for t in loaded):
+        pytest.skip(f"the README table is for other versions than the installed {[t.version for t in loaded]}")
+    reports = [runner.validate(t, docs, families, progress=False) for t in loaded]
+    assert runner.markdown(reports) == table
