@@ -154,7 +154,7 @@ def assert_rank_conditions(cameras: Sequence[Any], tracks: Iterable[Any], *, kin
 
 def _evidence(report: dict[str, Any]) -> str:
     keys = ("rank", "bounds", "instance", "statistic", "threshold", "log10_p", "rms_px", "singular_values",
-            "threshold_used", "reason")
+            "zero_threshold", "reason")
     ev = report.get("evidence", {}) if isinstance(report.get("evidence"), dict) else {}
     parts = [f"{k}={report[k]}" for k in keys if k in report] + [f"{k}={ev[k]}" for k in keys if k in ev]
     return ", ".join(parts)[:400]
@@ -190,9 +190,9 @@ def reference_cases(families: Iterable[str] | None = None, tasks: Iterable[str] 
 def check_case(target: Any, case: Case) -> None:
     """Run `target` (a module, object or dict of protocol tasks, or one task function) on `case`; fail with the
     evidence, or skip (pytest) when the target does not offer the task."""
-    from mvrank.reference.runner import _from_object, run_vector
+    from mvrank.reference.runner import from_object, run_vector
 
-    row = run_vector(_from_object(getattr(target, "__name__", type(target).__name__), target), case.family,
+    row = run_vector(from_object(getattr(target, "__name__", type(target).__name__), target), case.family,
                      case.task, case.vector)
     j = row.judgement
     if j.outcome == "not-applicable":

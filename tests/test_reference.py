@@ -132,7 +132,7 @@ def test_numpy_reference_meets_the_tolerance_where_it_answers(numpy_report):
 
 @pytest.mark.parametrize("name", sorted(BROKEN))
 def test_each_broken_callable_is_caught(name, docs, numpy_report):
-    report = runner.validate(runner._from_object(name, BROKEN[name]), docs, progress=False)
+    report = runner.validate(runner.from_object(name, BROKEN[name]), docs, progress=False)
     caught = _failed_ids(report) - _failed_ids(numpy_report)
     assert caught, f"{name} passed every vector the correct implementation passes"
     flags = {f for r in report.failed for f in r.vector["flags"]}
@@ -141,7 +141,7 @@ def test_each_broken_callable_is_caught(name, docs, numpy_report):
 
 def test_which_flags_catch_which_mistake(docs):
     def flags(name):
-        rep = runner.validate(runner._from_object(name, BROKEN[name]), docs, progress=False)
+        rep = runner.validate(runner.from_object(name, BROKEN[name]), docs, progress=False)
         return {f for r in rep.failed for f in r.vector["flags"]}
 
     assert "baseline-two-views" in flags("drops_a_view")

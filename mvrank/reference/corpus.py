@@ -92,11 +92,12 @@ class Builder:
     def document(self) -> dict[str, Any]:
         tc, groups, used = 0, [], set()
         for task, tests in self.groups.items():
+            numbered = []
             for t in tests:
                 tc += 1
-                t["tcId"] = tc
+                numbered.append({"tcId": tc, **t})
                 used.update(t["flags"])
-            groups.append({"task": task, "tests": [{"tcId": t.pop("tcId"), **t} for t in tests]})
+            groups.append({"task": task, "tests": numbered})
         return {"format": FORMAT, "family": self.family, "version": VERSION, "generator": f"mvrank {__version__}",
                 "seed": self.seed, "numberOfTests": tc, "schema": "vectors.schema.json",
                 "tolerance": {"value": TOLERANCE, "model": TOLERANCE_MODEL},
@@ -118,13 +119,9 @@ def _check(cond: bool, what: str) -> None:
         raise CorpusError(what)
 
 
-def _motion(R: Matrix, t: Vector) -> Camera:
-    return Camera(R, t)
-
-
 def _point_ranks(x1s: list[Vector], x2s: list[Vector], R: Matrix, t: Vector) -> list[int]:
     """rank M_p (16) of each correspondence, views 1 and 2 (0 on the baseline, 1 otherwise; Lemma 1, Cor. 2)."""
-    return [exact_rank(m_p([g.homogeneous(a), g.homogeneous(b)], [_motion(R, t)])) for a, b in zip(x1s, x2s,
+    return [exact_rank(m_p([g.homogeneous(a), g.homogeneous(b)], [Camera(R, t)])) for a, b in zip(x1s, x2s,
                                                                                                     strict=True)]
 
 
@@ -404,7 +401,7 @@ def planes(b: Builder) -> None:
 
 def _homography_vector(b: Builder, comment: str, flags: list[str], result: str, R: Matrix, t: Vector,
                        plane: Vector, x1: list, x2: list) -> None:
-    ranks = [exact_rank(m_p([g.homogeneous(a), g.homogeneous(c)], [_motion(R, t)], plane))
+    ranks = [exact_rank(m_p([g.homogeneous(a), g.homogeneous(c)], [Camera(R, t)], plane))
              for a, c in zip(x1, x2, strict=True)]
     _check(all(r <= 1 for r in ranks), "homography: a point is off the plane (rank of (44) > 1)")
     H = homography_of(R, t, plane) if plane[3] != 0 else None
@@ -441,17 +438,15 @@ def _world_point(W: tuple, X1: Vector) -> Vector:
     return [*g.apply(*g.inverse_pose(*W), X1), Q(1)]
 
 
-def _kernel_point(xh: list[Vector], poses: list, W: tuple) -> tuple[list, int]:
-    """X from the kernel of M_p (Comment 1): M_p[λ₁; 1] = 0 gives X₁ = λ₁x₁ in view 1 (or [x₁, 0] at infinity)."""
-    M = m_p(xh, [_motion(R, t) for R, t in poses])
+def _kernel_point(M: Matrix, x1: Vector, W: tuple) -> tuple[list, int]:
+    """X from the kernel of M_p (Comment 1): M_p[λ₁; w] = 0 gives [λ₁x₁; w] in view 1 (w = 0: at infinity),
+    carried to the world by W⁻¹; with the kernel's dimension (no point unless it is 1)."""
     ker = kernel(M)
     if len(ker) != 1:
         return [], len(ker)
     lam, w = ker[0]
     Rwt, twi = g.inverse_pose(*W)
-    X1 = [lam * a for a in xh[0]]
-    Xw = [a + w * c for a, c in zip(matvec(Rwt, X1), twi, strict=True)]
-    return Xw + [w], 1
+    return [*g.apply(Rwt, [w * c for c in twi], [lam * a for a in x1]), w], 1
 
 
 def structure(b: Builder) -> None:
@@ -502,8 +497,8 @@ def _triangulate_vector(b: Builder, comment: str, flags: list[str], result: str,
     cams = [g.apply(R, [w * a for a in t], X) for R, t in rel]  # camera coordinates (w = 0: directions)
     _check(all(c[2] > 0 for c in cams), "triangulate: a point is behind a camera")
     xh = [g.homogeneous(g.image(c)) for c in cams]
-    Xw, dim = _kernel_point(xh, poses, W)
-    M = m_p(xh, [_motion(R, t) for R, t in poses])
+    M = m_p(xh, [Camera(R, t) for R, t in poses])
+    Xw, dim = _kernel_point(M, xh[0], W)
     if result == "valid":
         _check(dim == 1, f"triangulate: the kernel of M_p has dimension {dim}, not 1")
     else:
@@ -582,7 +577,7 @@ def three_view(b: Builder) -> None:
         poses, W = _rig(rng, 3)
         cameras = _world_cameras(poses, W)
         T = trifocal_exact(*cameras)
-        motions = [_motion(R, t) for R, t in poses]
+        motions = [Camera(R, t) for R, t in poses]
         rel = [(_EYE, [Q(0)] * 3), *poses]
         for case in ("true", "mismatched"):
             X = g.point_in_front(rng, poses)

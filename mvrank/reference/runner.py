@@ -54,7 +54,8 @@ class Target:
         return self.not_applicable.get(task, f"{self.name} offers no {task}()")
 
 
-def _from_object(name: str, obj: Any) -> Target:
+def from_object(name: str, obj: Any) -> Target:
+    """The target of an object: a module, object or dict offering protocol tasks by name, or one task function."""
     if callable(obj) and getattr(obj, "__name__", None) in TASKS and not isinstance(obj, types.ModuleType):
         return Target(name, "", {obj.__name__: obj}, bool(getattr(obj, "MVRANK_EXACT", False)))
     get = obj.get if isinstance(obj, dict) else lambda k: getattr(obj, k, None)
@@ -78,9 +79,9 @@ def load_target(spec: str, conventions: Conventions | None = None) -> Target:
             module = importlib.import_module(f"mvrank.reference.targets.{spec}")
         except ImportError as exc:
             return Target(spec, "", {}, missing=f"{spec} is not installed ({exc}); pip install 'mvrank[validate]'")
-        return _from_object(spec, module)
+        return from_object(spec, module)
     if spec == "exact":
-        return _from_object("exact", importlib.import_module("mvrank.reference.reference"))
+        return from_object("exact", importlib.import_module("mvrank.reference.reference"))
     module_name, _, attr = spec.partition(":")
     try:
         module = importlib.import_module(module_name)
@@ -91,7 +92,7 @@ def load_target(spec: str, conventions: Conventions | None = None) -> Target:
         if not hasattr(obj, part):
             raise TargetError(f"--callable {spec}: {module_name} has no attribute {attr!r}")
         obj = getattr(obj, part)
-    target = _from_object(spec, obj)
+    target = from_object(spec, obj)
     if conventions is not None and not conventions.is_protocol:
         if target.exact:
             raise TargetError(f"--callable {spec}: an exact target (MVRANK_EXACT) takes the protocol's conventions")
@@ -171,16 +172,20 @@ class Report:
     def counts(self) -> list[dict[str, Any]]:
         """Per family, task and flag: passed / failed / not-applicable (a vector counts under each of its flags)."""
         c: Counter = Counter()
-        keys: list[tuple[str, str, str]] = []
+        keys: dict[tuple[str, str, str], None] = {}  # in order of first appearance
         for r in self.rows:
             for flag in r.vector["flags"]:
                 k = (r.family, r.task, flag)
-                if k not in c and k not in keys:
-                    keys.append(k)
+                keys.setdefault(k)
                 c[(*k, r.judgement.outcome)] += 1
         return [{"family": f, "task": t, "flag": fl, "passed": c[(f, t, fl, "passed")],
                  "failed": c[(f, t, fl, "failed")], "not_applicable": c[(f, t, fl, "not-applicable")]}
                 for f, t, fl in keys]
+
+    @property
+    def totals(self) -> Counter:
+        """passed / failed / not-applicable over every vector."""
+        return Counter(r.judgement.outcome for r in self.rows)
 
     @property
     def failed(self) -> list[Row]:
@@ -193,7 +198,7 @@ class Report:
                            "available": self.target.missing is None, "reason": self.target.missing},
                 "corpus": [{"family": d["family"], "version": d["version"], "seed": d["seed"],
                             "numberOfTests": d["numberOfTests"]} for d in self.corpus],
-                "totals": dict(Counter(r.judgement.outcome for r in self.rows)),
+                "totals": dict(self.totals),
                 "summary": self.counts(), "results": [r.to_json() for r in self.rows]}
 
     def table(self) -> str:
@@ -205,7 +210,7 @@ class Report:
         for c in self.counts():
             lines.append(f"{c['family']:<16}{c['task']:<26}{c['flag']:<26}{c['passed']:>7}{c['failed']:>7}"
                          f"{c['not_applicable']:>5}")
-        totals = Counter(r.judgement.outcome for r in self.rows)
+        totals = self.totals
         lines.append(f"total: {totals['passed']} passed, {totals['failed']} failed, "
                      f"{totals['not-applicable']} not applicable")
         for r in self.failed:
@@ -266,7 +271,7 @@ def markdown(reports: list[Report]) -> str:
         lines.append(f"| {k[0]} | `{k[1]}` | {k[2]} | " + " | ".join(row) + " |")
     totals = []
     for rep in reports:
-        t = Counter(r.judgement.outcome for r in rep.rows)
+        t = rep.totals
         totals.append(f"{t['passed']} pass, {t['failed']} fail, {t['not-applicable']} n/a")
     lines.append("| **all** | | | " + " | ".join(totals) + " |")
     return "\n".join(lines)
