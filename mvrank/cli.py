@@ -295,7 +295,7 @@ def parser() -> argparse.ArgumentParser:
                    help="refuse requests whose estimated size exceeds N terms (default 2e7)")
     d.set_defaults(run=_cmd_derive)
 
-    from mvrank import import_command, tracks_command  # light: argparse only; numpy when they run
+    from mvrank import docs_command, import_command, tracks_command  # light: argparse only; numpy when they run
     from mvrank.reference import commands as reference_commands  # light: the libraries load when validate runs
     from mvrank.symbolic import ideals_command  # light: argparse only; Singular is found when it runs
 
@@ -303,6 +303,7 @@ def parser() -> argparse.ArgumentParser:
     import_command.add_parser(sub)
     tracks_command.add_parser(sub)
     reference_commands.add_parser(sub)
+    docs_command.add_parser(sub)
 
     w = sub.add_parser("sweep", help="check a claim on many generated scenes",
                        description="Check a statement of the paper (theorem-1, lemma-1 … lemma-4, corollary-2, "

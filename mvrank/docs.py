@@ -1,0 +1,245 @@
+"""The course site: execute the text notebooks of `notebooks/` and render them, with an API reference, as HTML.
+
+1. `sources(DIR)`: the MyST Markdown notebooks (jupytext ``format_name: myst``), in the order of `ORDER`.
+2. `execute(path)`: jupytext reads the text, nbclient runs it in a fresh kernel of this interpreter with warnings
+   fatal (``warnings.simplefilter("error")`` runs before the first cell, as a kernel start-up line, so it is not
+   a cell of the notebook) and a fixed hash seed; a cell that raises, or that writes to stderr, fails the
+   notebook with the cell's number and text. Every random draw in a notebook takes its seed explicitly.
+3. `build_site(executed, out)`: Sphinx with MyST-NB renders the executed notebooks without executing them
+   again (``nb_execution_mode = "off"``), warnings fatal; pdoc writes the API reference from the docstrings into
+   ``api/``; the pages open from disk (formulas are typeset by MathJax from its CDN when online, and show as TeX
+   source offline).
+4. `check_links(out)`: every internal ``href``/``src`` of every page names a file that exists and, with a
+   ``#fragment``, an id in it; every ``<img>`` has alt text.
+
+``mvrank docs --out DIR`` (`mvrank.docs_command`) runs all four and replaces DIR only when everything passed.
+"""
+
+from __future__ import annotations
+
+import html.parser
+import os
+import shutil
+import tempfile
+from collections.abc import Callable, Iterable
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+from typing import Any
+from urllib.parse import unquote, urlsplit
+
+#: The notebooks in reading order (file stems in `notebooks/`); `index.md` is the landing page.
+ORDER: tuple[str, ...] = (
+    "introduction",
+    "lemma-1", "corollary-1", "corollary-2",
+    "lemma-2", "corollary-3", "corollary-4",
+    "lemma-3", "lemma-4", "corollary-5", "corollary-6",
+    "theorem-1", "corollary-7", "remarks",
+    "section-5",
+    "validate",
+)
+
+#: Run by the kernel before the first cell: warnings are errors, as in the test suite.
+STARTUP = ["import warnings", "warnings.simplefilter('error')",
+           # ipykernel's own shutdown handler warns; that is the kernel's business, not the notebook's
+           "warnings.filterwarnings('ignore', category=PendingDeprecationWarning, module='ipykernel')"]
+TIMEOUT = 600  # seconds per cell
+
+
+class NotebookError(RuntimeError):
+    """A notebook that could not be read, or a cell that failed (the message names the notebook and the cell)."""
+
+
+def source_dir(given: str | os.PathLike[str] | None = None) -> Path:
+    """The folder of the text notebooks: `given`, else ``./notebooks``, else the checkout this package sits in."""
+    candidates = [Path(given)] if given is not None else [Path("notebooks"),
+                                                         Path(__file__).resolve().parent.parent / "notebooks"]
+    for c in candidates:
+        if (c / "index.md").is_file():
+            return c
+    where = ", ".join(str(c) for c in candidates)
+    raise NotebookError(f"no notebooks found (looked for index.md in {where}): run from a checkout of mvrank or "
+                        f"pass --source DIR")
+
+
+def sources(folder: str | os.PathLike[str]) -> list[Path]:
+    """The notebooks of `ORDER` in `folder`; a missing one, or a Markdown file not in `ORDER`, is an error."""
+    folder = Path(folder)
+    present = {p.stem for p in folder.glob("*.md")} - {"index", "README"}
+    missing = [n for n in ORDER if n not in present]
+    extra = sorted(present - set(ORDER))
+    if missing or extra:
+        raise NotebookError(f"{folder}: " + "; ".join(
+            ([f"missing notebooks: {', '.join(missing)}"] if missing else [])
+            + ([f"not in mvrank.docs.ORDER: {', '.join(extra)}"] if extra else [])))
+    return [folder / f"{n}.md" for n in ORDER]
+
+
+def read(path: Path) -> Any:
+    """The notebook of a MyST text file (jupytext), refusing a file that is not a MyST notebook."""
+    import jupytext
+
+    text = path.read_text(encoding="utf-8")
+    head = text.split("---", 2)[1] if text.startswith("---") else ""
+    if "format_name: myst" not in head:
+        raise NotebookError(f"{path}: not a MyST notebook (the front matter needs jupytext format_name: myst)")
+    return jupytext.reads(text, fmt="md:myst")
+
+
+def execute(path: Path, timeout: int = TIMEOUT) -> Any:
+    """Run a text notebook in a fresh kernel (warnings fatal, no stderr allowed); return the executed notebook."""
+    from nbclient import NotebookClient
+    from nbclient.exceptions import CellExecutionError
+
+    nb = read(path)
+    client = NotebookClient(nb, timeout=timeout, kernel_name="python3",
+                            resources={"metadata": {"path": str(path.parent)}},
+                            extra_arguments=["--IPKernelApp.log_level=ERROR",
+                                             *(f"--IPKernelApp.exec_lines={line}" for line in STARTUP)])
+    env = {**os.environ, "PYTHONHASHSEED": "0", "MPLBACKEND": "Agg"}
+    try:
+        client.execute(env=env)
+    except CellExecutionError as exc:
+        raise NotebookError(f"{path.name}: {exc}") from None
+    for i, cell in enumerate(nb.cells):
+        for out in cell.get("outputs", []):
+            if out.get("output_type") == "stream" and out.get("name") == "stderr":
+                raise NotebookError(f"{path.name}, cell {i}: wrote to stderr: {out.get('text', '')[:500]}")
+    return nb
+
+
+def execute_all(paths: Iterable[Path], workers: int = 2, progress: Callable[[Any, int], Any] | None = None
+                ) -> dict[str, Any]:
+    """Execute notebooks (each in its own kernel; `workers` at a time); by file stem, in the given order."""
+    paths = list(paths)
+    with ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
+        done: Iterable[Any] = pool.map(execute, paths)
+        if progress is not None:
+            done = progress(done, len(paths))
+        return {p.stem: nb for p, nb in zip(paths, done, strict=True)}
+
+
+CONF = '''\
+# generated by mvrank.docs: the Sphinx configuration of the course site
+project = "mvrank: rank conditions on the multiple-view matrix"
+author = "mvrank"
+extensions = ["myst_nb"]
+nb_execution_mode = "off"  # executed by mvrank.docs.execute, with warnings fatal
+nb_merge_streams = True
+myst_enable_extensions = ["dollarmath", "amsmath"]
+exclude_patterns = ["_build", "extra"]
+html_extra_path = ["extra"]
+html_theme = "alabaster"
+html_theme_options = {"fixed_sidebar": True, "page_width": "1100px"}
+html_sidebars = {"**": ["about.html", "navigation.html", "relations.html", "searchbox.html"]}
+html_show_sourcelink = False
+html_copy_source = False
+suppress_warnings = ["mystnb.unknown_mime_type"]  # the status record (application/vnd.mvrank.status+json)
+'''
+
+
+#: The packages whose modules the API reference documents (the adapters of `mvrank.reference.targets` import
+#: the libraries they wrap, so they are left out).
+PACKAGES = ("mvrank", "mvrank.symbolic", "mvrank.numeric", "mvrank.proofs", "mvrank.reference")
+
+
+def api_modules() -> list[str]:
+    """`PACKAGES` and every module of the hub: pdoc walks a room's modules itself, but of `mvrank` it shows only
+    what ``__all__`` lists, so the hub's modules are named one by one."""
+    import pkgutil
+
+    import mvrank
+
+    hub = [f"mvrank.{m.name}" for m in pkgutil.iter_modules(mvrank.__path__) if not m.ispkg and m.name != "__main__"]
+    return [*PACKAGES, *hub]
+
+
+def build_api(out: Path) -> None:
+    """The API reference of `api_modules`, from their docstrings (pdoc, Markdown docstrings)."""
+    import pdoc
+    import pdoc.render
+
+    pdoc.render.configure(docformat="markdown", show_source=False, search=True)
+    pdoc.pdoc(*api_modules(), output_directory=out)
+
+
+def build_site(executed: dict[str, Any], source: Path, out: Path, api: bool = True) -> None:
+    """Render executed notebooks (by stem), the landing page `source/index.md` and the API into `out` (HTML)."""
+    import nbformat
+    from sphinx.application import Sphinx
+
+    with tempfile.TemporaryDirectory(prefix="mvrank-site-") as tmp:
+        stage = Path(tmp) / "src"
+        stage.mkdir()
+        (stage / "conf.py").write_text(CONF, encoding="utf-8")
+        shutil.copy(source / "index.md", stage / "index.md")
+        for stem, nb in executed.items():
+            nbformat.write(nb, stage / f"{stem}.ipynb")
+        (stage / "extra").mkdir()
+        if api:
+            build_api(stage / "extra" / "api")
+        app = Sphinx(str(stage), str(stage), str(out), str(Path(tmp) / "doctrees"), "html", status=None,
+                     warning=_Warnings(), warningiserror=True, freshenv=True)
+        app.build(force_all=True)
+
+
+class _Warnings:
+    """Sphinx's warning stream, kept for the error message (Sphinx raises on the first with warningiserror)."""
+
+    def __init__(self) -> None:
+        self.text: list[str] = []
+
+    def write(self, s: str) -> int:
+        self.text.append(s)
+        return len(s)
+
+    def flush(self) -> None:
+        pass
+
+
+class _Page(html.parser.HTMLParser):
+    """The ids, links and alt-less images of one HTML page."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.links: list[tuple[str, str]] = []
+        self.ids: set[str] = set()
+        self.images_without_alt = 0
+
+    def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
+        a = dict(attrs)
+        for key in ("id", "name"):
+            if a.get(key):
+                self.ids.add(str(a[key]))
+        for key in ("href", "src"):
+            if a.get(key) and not (tag == "link" and a.get("rel") in ("preconnect", "dns-prefetch")):
+                self.links.append((tag, str(a[key])))
+        if tag == "img" and not (a.get("alt") or "").strip():
+            self.images_without_alt += 1
+
+
+def check_links(site: str | os.PathLike[str]) -> list[str]:
+    """Broken internal links (file or fragment) and images without alt text in the HTML pages under `site`."""
+    site = Path(site)
+    pages: dict[Path, _Page] = {}
+    for path in sorted(site.rglob("*.html")):
+        page = _Page()
+        page.feed(path.read_text(encoding="utf-8", errors="replace"))
+        pages[path.resolve()] = page
+    problems = []
+    for path, page in pages.items():
+        rel = path.relative_to(site.resolve())
+        if page.images_without_alt:
+            problems.append(f"{rel}: {page.images_without_alt} image(s) without alt text")
+        for tag, link in page.links:
+            parts = urlsplit(link)
+            if parts.scheme or link.startswith("//"):
+                continue  # http(s), data:, mailto:, javascript: — not ours to check
+            target = path if not parts.path else (path.parent / unquote(parts.path)).resolve()
+            if parts.path and not target.exists():
+                problems.append(f"{rel}: <{tag}> {link}: no such file")
+                continue
+            if parts.fragment and target.suffix == ".html":
+                ids = pages[target].ids if target in pages else set()
+                if unquote(parts.fragment) not in ids:
+                    problems.append(f"{rel}: <{tag}> {link}: no id {parts.fragment!r} in {target.name}")
+    return problems
