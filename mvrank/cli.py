@@ -6,6 +6,9 @@ job: every claim of the paper with its status and evidence (`mvrank.proofs.verif
 ``mvrank ideals QUESTION|all|list [--views M …] [--cameras KIND …] [--json]`` answers the ideal-theoretic questions
 with Singular (`mvrank.symbolic.questions`).
 
+``mvrank docs --out DIR`` executes the course notebooks and builds the site with the API reference
+(`mvrank.docs_command`).
+
 ``mvrank check SCENE|DIR|FILE.jsonl... [--json] [--dps N | --float] [--workers W] [--out FILE]`` builds M
 (eq. 50) for each scene's pattern and streams its instance, Theorem 1's case, shape, rank, bounds and verdict with
 the evidence (`mvrank.checking`). Bad input prints one line ``FILE: FIELD: what was wrong`` (``FILE:LINE: …``
