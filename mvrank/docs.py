@@ -1,7 +1,8 @@
 """The course site: execute the text notebooks of `notebooks/` and render them, with an API reference, as HTML.
 
 1. `sources(DIR)`: the MyST Markdown notebooks (jupytext ``format_name: myst``), in the order of `ORDER`.
-2. `execute(path)`: jupytext reads the text, nbclient runs it in a fresh kernel of this interpreter with warnings
+2. `execute(path)`: jupytext reads the text, nbclient runs it in a fresh kernel of this interpreter (whatever
+   kernelspecs are installed elsewhere) with warnings
    fatal (``warnings.simplefilter("error")`` runs before the first cell, as a kernel start-up line, so it is not
    a cell of the notebook) and a fixed hash seed; a cell that raises, or that writes to stderr, fails the
    notebook with the cell's number and text. Every random draw in a notebook takes its seed explicitly.
@@ -85,13 +86,28 @@ def read(path: Path) -> Any:
     return jupytext.reads(text, fmt="md:myst")
 
 
+def _kernel_manager() -> type:
+    """A kernel manager that starts this interpreter's kernel (ipykernel's native spec), never a "python3"
+    kernelspec installed elsewhere for another Python."""
+    from jupyter_client.kernelspec import KernelSpecManager
+    from jupyter_client.manager import KernelManager
+    from traitlets import default
+
+    class ThisInterpreter(KernelManager):
+        @default("kernel_spec_manager")
+        def _kernel_spec_manager_default(self) -> KernelSpecManager:
+            return KernelSpecManager(kernel_dirs=[])
+
+    return ThisInterpreter
+
+
 def execute(path: Path, timeout: int = TIMEOUT) -> Any:
     """Run a text notebook in a fresh kernel (warnings fatal, no stderr allowed); return the executed notebook."""
     from nbclient import NotebookClient
     from nbclient.exceptions import CellExecutionError
 
     nb = read(path)
-    client = NotebookClient(nb, timeout=timeout, kernel_name="python3",
+    client = NotebookClient(nb, kernel_manager_class=_kernel_manager(), timeout=timeout, kernel_name="python3",
                             resources={"metadata": {"path": str(path.parent)}},
                             extra_arguments=["--IPKernelApp.log_level=ERROR",
                                              *(f"--IPKernelApp.exec_lines={line}" for line in STARTUP)])

@@ -216,3 +216,12 @@ def test_mvrank_docs_builds_replaces_and_refuses(executed: dict, tmp_path: Path,
     assert not (tmp_path / "new").exists()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["mine", "site"], "nothing half-written is left"
     assert main(["docs", "--out", str(tmp_path / "x"), "--source", str(tmp_path / "nowhere")]) == 2
+
+
+def test_the_kernel_is_this_interpreter_with_warnings_fatal(tmp_path: Path) -> None:
+    path = _write_notebook(tmp_path / "probe.md", "import sys, warnings\n"
+                           f"assert sys.executable == {sys.executable!r}, sys.executable\n"
+                           "assert warnings.filters[0][0] == 'error' or any(f[0] == 'error' and f[2] is Warning "
+                           "for f in warnings.filters)\nprint('ok')")
+    nb = docs.execute(path)
+    assert nb.cells[0].outputs[0]["text"] == "ok\n"
