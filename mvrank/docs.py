@@ -116,11 +116,27 @@ def execute(path: Path, timeout: int = TIMEOUT) -> Any:
         client.execute(env=env)
     except CellExecutionError as exc:
         raise NotebookError(f"{path.name}: {exc}") from None
+    for cell in nb.cells:
+        _merge_streams(cell)
     for i, cell in enumerate(nb.cells):
         for out in cell.get("outputs", []):
             if out.get("output_type") == "stream" and out.get("name") == "stderr":
                 raise NotebookError(f"{path.name}, cell {i}: wrote to stderr: {out.get('text', '')[:500]}")
     return nb
+
+
+def _merge_streams(cell: Any) -> None:
+    """Join consecutive outputs of one stream: the kernel splits a cell's printing at arbitrary points (even
+    inside one ``print``), and the outputs of equal runs must be equal."""
+    merged: list[Any] = []
+    for out in cell.get("outputs", []):
+        if (out.get("output_type") == "stream" and merged and merged[-1].get("output_type") == "stream"
+                and merged[-1].get("name") == out.get("name")):
+            merged[-1]["text"] += out["text"]
+        else:
+            merged.append(out)
+    if "outputs" in cell:
+        cell["outputs"] = merged
 
 
 def execute_all(paths: Iterable[Path], workers: int = 2, progress: Callable[[Any, int], Any] | None = None

@@ -225,3 +225,10 @@ def test_the_kernel_is_this_interpreter_with_warnings_fatal(tmp_path: Path) -> N
                            "for f in warnings.filters)\nprint('ok')")
     nb = docs.execute(path)
     assert nb.cells[0].outputs[0]["text"] == "ok\n"
+
+
+def test_printing_is_one_output_per_stream(tmp_path: Path) -> None:
+    path = _write_notebook(tmp_path / "print.md", "import sys, time\nfor i in range(3):\n    print(i, end='')\n"
+                           "    sys.stdout.flush()\n    time.sleep(0.05)\nprint()")
+    nb = docs.execute(path)
+    assert [o["text"] for o in nb.cells[0].outputs] == ["012\n"]
