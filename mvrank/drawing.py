@@ -211,11 +211,12 @@ def scene_picture(cameras: Sequence[Camera], alt: str, points: Mapping[str, Vect
     return Picture(fig, alt)
 
 
-def generated_picture(scene: Any, alt: str, **options: Any) -> Picture:
+def generated_picture(scene: Any, alt: str, points: Mapping[str, Vector] | None = None,
+                      lines: Mapping[str, Line3] | None = None, **options: Any) -> Picture:
     """`scene_picture` of a `mvrank.numeric.scenes.GeneratedScene`: its cameras and the points and lines of its
-    construction (``truth``)."""
-    pts = {k: v for k, v in scene.truth.get("points", {}).items()}
-    lns = {k: v for k, v in scene.truth.get("lines", {}).items() if isinstance(v, Line3)}
+    construction (``truth``), with any further `points` and `lines` given."""
+    pts = {**scene.truth.get("points", {}), **(points or {})}
+    lns = {**{k: v for k, v in scene.truth.get("lines", {}).items() if isinstance(v, Line3)}, **(lines or {})}
     return scene_picture(scene.cameras, alt, points=pts, lines=lns, **options)
 
 
