@@ -147,8 +147,8 @@ def scene_picture(cameras: Sequence[Camera], alt: str, points: Mapping[str, Vect
     """The configuration in 3-D: frusta, points with their rays, lines with their preimage planes, and loci.
 
     `points` are homogeneous [X, Y, Z, W] (or [X, Y, Z]); points at infinity are listed in the legend, not drawn.
-    `baseline` draws the line through the first two centres (Fig. 2), `centre_plane` the plane through the
-    first three (Fig. 3); `planes` are π = [π¹, π²] of eq. (42).
+    `baseline` draws the line through the first two centres (Fig. 2: the other centres lie on it when the
+    configuration is that degenerate one), `centre_plane` the plane through the first three (Fig. 3); `planes` are π = [π¹, π²] of eq. (42).
     """
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
@@ -183,13 +183,13 @@ def scene_picture(cameras: Sequence[Camera], alt: str, points: Mapping[str, Vect
         a, b = centres[0], centres[1]
         d = [b[i] - a[i] for i in range(3)] if _norm([b[i] - a[i] for i in range(3)]) else [1.0, 0.0, 0.0]
         ends = [[a[i] - 0.8 * d[i] for i in range(3)], [a[i] + 1.8 * d[i] for i in range(3)]]
-        ax.plot(*zip(*ends, strict=True), color="grey", lw=1.2, ls="-.", label="line through the centres")
+        ax.plot(*zip(*ends, strict=True), color="grey", lw=1.2, ls="-.", label="line through o1 and o2")
     if centre_plane and len(centres) >= 3:
         a, b, c = centres[:3]
         n = _cross([b[i] - a[i] for i in range(3)], [c[i] - a[i] for i in range(3)])
         if _norm(n) > 0:
             _plane_patch(ax, [*n, -sum(n[i] * a[i] for i in range(3))], a, 0.7 * span, "grey",
-                         "plane of the centres")
+                         "plane of o1, o2, o3")
     for name, plane in planes.items():
         _plane_patch(ax, plane, centres[0], 0.6 * span, "tab:cyan", name)
     ax.set_xlabel("X")

@@ -10,7 +10,7 @@ Main results, each a claim of `STATEMENT`:
   [X_o, v] of N_l (eq. 14) and the rank identity, and directly from M_l K = 0 with
   K = [(l_1, 0), (X × l_1, W‖l_1‖²), (V × l_1, 0)] of rank 3 wherever l_1 ≠ 0;
 - ``lemma-2/ideal``: the same reduction as ideals (Singular): equal after saturation by irrelevant ideals, without
-  the x_iᵀx_i of the proof;
+  the l_1ᵀl_1 of the proof;
 - ``lemma-2/generic-rank``: rank(M_l) = 1 and rank(N_l) = 2 for generic configurations.
 
 The helpers `free_coimages`, `reduction_steps`, `config_matrices`, `kernel_matrix` and `all_views` are shared
@@ -271,7 +271,7 @@ def ideal() -> Claim:
         "Ideal-theoretic reading of the rank identity for fixed generic cameras and free images: the ideal of the "
         "minors expressing rank(N_l) ≤ 2 and the ideal of the 2×2 minors of M_l have the same saturation by "
         "the irrelevant ideal ⟨l1⟩ of view 1; no saturation by the "
-        "quadrics x_iᵀx_i (l_iᵀl_i), which the proof's invertible blocks need over ℂ, is required. Proved for "
+        "quadric l_1ᵀl_1, which the proof's invertible block D_l needs over ℂ, is required. Proved for "
         "m = 3 over ℚ(R, T) (symbolic cameras); m = 4 and rotations checked at seeded exact cameras.",
         ("field ℚ (ideals in ℚ[images])", "m = 3: generic [R_i, T_i], R_i ∈ GL(3) (a Gröbner computation over "
          "ℚ(R, T)); rotations and m = 4: seeded exact Cayley cameras"),
@@ -283,8 +283,8 @@ def ideal() -> Claim:
         evidence=lambda size: ideal_steps.asked(
             size, "lines-minors", "I₂(M_l) vs I₃(N_l)", ("equal-after-saturation by ⟨l1⟩",),
             "M_l's and N_l's minors: equal after saturation by the irrelevant ideal ⟨l1⟩ of view 1 (Singular)"),
-        note="The paper's proof multiplies by blocks such as [x_i, x̂_i] that are invertible over ℝ because "
-             "x_iᵀx_i > 0 — false over ℂ, where isotropic vectors exist. As ideals the two rank conditions differ "
+        note="The paper's proof multiplies by the block D_l = [[l̂_1ᵀ, 0], [l_1ᵀ, 0], [0, 1]], invertible over ℝ "
+             "because l_1ᵀl_1 > 0 — false over ℂ, where isotropic vectors exist. As ideals the two rank conditions differ "
              "before saturation (mvrank ideals lines-minors shows the raw relation and a witness) and agree after "
              "saturating by the irrelevant ideal ⟨l1⟩ of view 1: the quadrics are not needed.")
 
