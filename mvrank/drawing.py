@@ -148,7 +148,8 @@ def scene_picture(cameras: Sequence[Camera], alt: str, points: Mapping[str, Vect
 
     `points` are homogeneous [X, Y, Z, W] (or [X, Y, Z]); points at infinity are listed in the legend, not drawn.
     `baseline` draws the line through the first two centres (Fig. 2: the other centres lie on it when the
-    configuration is that degenerate one), `centre_plane` the plane through the first three (Fig. 3); `planes` are π = [π¹, π²] of eq. (42).
+    configuration is that degenerate one), `centre_plane` the plane through the first three (Fig. 3); `planes`
+    are π = [π¹, π²] of eq. (42).
     """
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 

@@ -283,10 +283,11 @@ def ideal() -> Claim:
         evidence=lambda size: ideal_steps.asked(
             size, "lines-minors", "I₂(M_l) vs I₃(N_l)", ("equal-after-saturation by ⟨l1⟩",),
             "M_l's and N_l's minors: equal after saturation by the irrelevant ideal ⟨l1⟩ of view 1 (Singular)"),
-        note="The paper's proof multiplies by the block D_l = [[l̂_1ᵀ, 0], [l_1ᵀ, 0], [0, 1]], invertible over ℝ "
-             "because l_1ᵀl_1 > 0 — false over ℂ, where isotropic vectors exist. As ideals the two rank conditions differ "
-             "before saturation (mvrank ideals lines-minors shows the raw relation and a witness) and agree after "
-             "saturating by the irrelevant ideal ⟨l1⟩ of view 1: the quadrics are not needed.")
+        note="The paper's proof multiplies by the block D_l = [[l̂_1ᵀ, 0], [l_1ᵀ, 0], [0, 1]], invertible over "
+             "ℝ because l_1ᵀl_1 > 0 — false over ℂ, where isotropic vectors exist. As ideals the two rank "
+             "conditions differ before saturation (mvrank ideals lines-minors shows the raw relation and a "
+             "witness) and agree after saturating by the irrelevant ideal ⟨l1⟩ of view 1: the quadric is not "
+             "needed.")
 
 
 STATEMENT = Statement("lemma-2", "Rank condition for line features", QUOTE,
