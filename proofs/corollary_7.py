@@ -6,7 +6,7 @@ Main results, each a claim of `STATEMENT`:
 - ``corollary-7/bounds``: for features on π, the kernel vectors of Theorem 1 ([1, W] for D_1 = x_1; w_l, w_X for
   D_1 = l̂_1 with point rows; w_l, w_X, w_V with line rows of one line only) annihilate the plane row, and M is a
   submatrix of the new M, so both bounds stay; Kernel certificates for mixed patterns with the plane row;
-- ``corollary-7/all-constraints``: open (ideal-theoretic);
+- ``corollary-7/all-constraints``: verified (ideal-theoretic: Singular's answers at seeded exact cameras);
 - ``corollary-7/multi-quadratic`` (false as stated): every 2×2 minor of M̃_pl (49) has degree ≤ 1 in every image
   x_i^j — the constraints are multilinear, not "quadratic in each x_i^j";
 - ``corollary-7/coplanar-rank`` (verified): four coplanar points give rank M̃_pl ≤ 1, four points in general
@@ -232,18 +232,18 @@ def multi_quadratic() -> Claim:
         "type in (49), which in turn, give multi-quadratic constraints on the images involved. … Instead, these "
         "equations are typically quadratic in each x_i^j, j = 1, 2, 3, 4, i = 1, 2, …, m.",
         "The 2×2 minors of M̃_pl (49), built from free images x_i^j of four points by (48) (derive('coplanar', m), "
-        "m = 2 … 4), have degree 2 in (some) single images x_i^j. Refuted if every minor has degree ≤ 1 in every "
+        "m = 2 … 5; 2, 3 with --quick), have degree 2 in (some) single images x_i^j. Refuted if every minor has degree ≤ 1 in every "
         "x_i^j.",
         ("field ℚ (polynomial identities)", "free images x_i^j, generic cameras"),
         refute=lambda size: [Factorisation("the degree of every 2×2 minor of M̃_pl in each image x_i^j (exact)",
                                            lambda: coplanar_degrees(list(range(2, size.views("planar") + 1))),
                                            refutes=True)],
         note="Every minor has degree exactly 1 in each of the eight images x_i^j it involves (multilinear; total "
-             "degree 10, 8 of it in the images, for m = 2, 3, 4); what is "
+             "degree 10, 8 of it in the images, for every m checked: 2 … 5); what is "
              "quadratic is the degree in a view's pair of images through one virtual line (l_i^1 = x̂_i^1x_i^2 is "
              "bilinear), and view 1's four images enter with degree 4 through x_1^5. 'Quadratic in each x_i^j' and "
              "'multi-quadratic' are false for the images as the paper names them; the README's finding (m = 2, 3) is "
-             "confirmed and extended to m = 4.")
+             "confirmed and extended to m = 5.")
 
 
 # --- corollary-7/coplanar-rank ---------------------------------------------------------------------------------

@@ -13,7 +13,7 @@ Main results, each a claim of `STATEMENT`:
 - ``theorem-1/bounds-attained``: every bound is attained, in exact numbers (ranks 2 and 1 in case 51, 1 and 0 in
   case 52); which case applies is decided by the pattern alone;
 - ``theorem-1/sweep``: no counterexample on exact scenes of every generator kind;
-- ``theorem-1/no-quadrilinear``: open (ideal-theoretic).
+- ``theorem-1/no-quadrilinear``: verified (ideal-theoretic: Singular's answers at seeded exact cameras, m = 4).
 
 The configuration (`config`): a point [X, W] of P³ (W = 0 at infinity, Remark 1) on the line L with direction
 V = [V, 0]; images x_1 = X, x_i = R_iX + WT_i; coimages of L: l_1 = X × V, l_i = x_i × R_iV (eq. 9); coimages of
