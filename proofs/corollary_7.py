@@ -232,8 +232,8 @@ def multi_quadratic() -> Claim:
         "type in (49), which in turn, give multi-quadratic constraints on the images involved. … Instead, these "
         "equations are typically quadratic in each x_i^j, j = 1, 2, 3, 4, i = 1, 2, …, m.",
         "The 2×2 minors of M̃_pl (49), built from free images x_i^j of four points by (48) (derive('coplanar', m), "
-        "m = 2 … 5; 2, 3 with --quick), have degree 2 in (some) single images x_i^j. Refuted if every minor has degree ≤ 1 in every "
-        "x_i^j.",
+        "m = 2 … 5; 2, 3 with --quick), have degree 2 in (some) single images x_i^j. Refuted if every minor has "
+        "degree ≤ 1 in every x_i^j.",
         ("field ℚ (polynomial identities)", "free images x_i^j, generic cameras"),
         refute=lambda size: [Factorisation("the degree of every 2×2 minor of M̃_pl in each image x_i^j (exact)",
                                            lambda: coplanar_degrees(list(range(2, size.views("planar") + 1))),
