@@ -209,9 +209,17 @@ def build_site(executed: dict[str, Any], source: Path, out: Path, api: bool = Tr
         (stage / "extra").mkdir()
         if api:
             build_api(stage / "extra" / "api")
-        app = Sphinx(str(stage), str(stage), str(out), str(Path(tmp) / "doctrees"), "html", status=None,
+        else:  # the landing page links to api/: say why it is empty rather than leave a broken link
+            (stage / "extra" / "api").mkdir()
+            (stage / "extra" / "api" / "index.html").write_text(
+                "<!doctype html><title>mvrank API</title><p>This site was built without the API reference "
+                "(<code>mvrank docs --no-api</code>); <a href=\"../index.html\">back to the notebooks</a>.</p>\n",
+                encoding="utf-8")
+        html = Path(tmp) / "html"  # MyST-NB writes beside Sphinx's output folder (jupyter_execute/): keep it in tmp
+        app = Sphinx(str(stage), str(stage), str(html), str(Path(tmp) / "doctrees"), "html", status=None,
                      warning=_Warnings(), warningiserror=True, freshenv=True)
         app.build(force_all=True)
+        shutil.copytree(html, out, dirs_exist_ok=True)
 
 
 class _Warnings:
