@@ -180,7 +180,10 @@ def all_constraints() -> Claim:
             "the minors with the plane row generate J_π after saturation by ⟨x1⟩ (Singular)")
         + ideal_steps.asked(size, "planar", "(45) as written vs J_π", ("equal", "equal-after-saturation by ⟨x1⟩"),
                             "the homography constraints (45) alone generate J_π after saturation by ⟨x1⟩ (Singular)"),
-        note="corollary-5/homography shows that the homography constraints (45)–(47) are among the minors.")
+        note="corollary-5/homography shows that the homography constraints (45)–(47) are among the minors. The "
+             "ideal comparison covers point features only: planar lines and mixed planar patterns (M_l, M_lp with "
+             "the plane row) are not asked of Singular, so the corollary's 'all constraints' is checked for "
+             "points.")
 
 
 # --- corollary-7/multi-quadratic -------------------------------------------------------------------------------
