@@ -33,6 +33,12 @@ UNREGISTERED = ("algorithm-1", "section-7")
 
 @pytest.fixture(scope="session")
 def executed() -> dict[str, nbformat.NotebookNode]:
+    from mvrank.symbolic.singular import find_singular
+
+    singular, why = find_singular()
+    if singular is None:  # the notebooks assert the ideal-level statuses, which Singular decides
+        pytest.skip(f"Singular not found ({why}): the notebooks show the ideal-level statuses it decides; "
+                    f"apt-get install singular, or pip install '.[ideals]'")
     return docs.execute_all(docs.sources(NOTEBOOKS), workers=2)
 
 
