@@ -124,9 +124,6 @@ def unregistered(statement_id: str, why: str) -> Unregistered:
 class Quote:
     text: str
 
-    def _repr_markdown_(self) -> str:
-        return self.text
-
     def _repr_mimebundle_(self, include: Any = None, exclude: Any = None) -> dict[str, Any]:
         return {"text/markdown": self.text, "text/plain": self.text}
 

@@ -19,6 +19,7 @@
 from __future__ import annotations
 
 import html.parser
+import io
 import os
 import shutil
 import tempfile
@@ -217,23 +218,9 @@ def build_site(executed: dict[str, Any], source: Path, out: Path, api: bool = Tr
                 encoding="utf-8")
         html = Path(tmp) / "html"  # MyST-NB writes beside Sphinx's output folder (jupyter_execute/): keep it in tmp
         app = Sphinx(str(stage), str(stage), str(html), str(Path(tmp) / "doctrees"), "html", status=None,
-                     warning=_Warnings(), warningiserror=True, freshenv=True)
+                     warning=io.StringIO(), warningiserror=True, freshenv=True)  # the first warning raises
         app.build(force_all=True)
         shutil.copytree(html, out, dirs_exist_ok=True)
-
-
-class _Warnings:
-    """Sphinx's warning stream, kept for the error message (Sphinx raises on the first with warningiserror)."""
-
-    def __init__(self) -> None:
-        self.text: list[str] = []
-
-    def write(self, s: str) -> int:
-        self.text.append(s)
-        return len(s)
-
-    def flush(self) -> None:
-        pass
 
 
 class _Page(html.parser.HTMLParser):

@@ -21,7 +21,7 @@ from typing import Any
 
 from mvrank.features import Line3
 from mvrank.geometry import Camera
-from mvrank.linalg import Matrix, Vector
+from mvrank.linalg import Matrix, Vector, cross, dot, matvec, transpose
 
 COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown", "tab:pink", "tab:olive")
 
@@ -38,15 +38,12 @@ class Picture:
         self.alt = alt
         self.figure = figure
 
-    def _repr_png_(self) -> bytes:
-        return self.png
-
-    def _repr_html_(self) -> str:
+    def html(self) -> str:
         data = base64.b64encode(self.png).decode("ascii")
         return f'<img src="data:image/png;base64,{data}" alt="{html.escape(self.alt, quote=True)}"/>'
 
     def _repr_mimebundle_(self, include: Any = None, exclude: Any = None) -> dict[str, Any]:
-        return {"image/png": self.png, "text/html": self._repr_html_(), "text/plain": f"[figure: {self.alt}]"}
+        return {"image/png": self.png, "text/html": self.html(), "text/plain": f"[figure: {self.alt}]"}
 
 
 def _figure(width: float = 7.0, height: float = 5.0) -> Any:
@@ -59,16 +56,10 @@ def _f(v: Iterable[Any]) -> list[float]:
     return [float(x) for x in v]
 
 
-def centre(camera: Camera) -> list[float]:
-    """The optical centre o = −Rᵀ T of Π = [R, T]."""
-    R, T = [_f(r) for r in camera.R], _f(camera.T)
-    return [-sum(R[k][i] * T[k] for k in range(3)) for i in range(3)]
-
-
 def _to_world(camera: Camera, x: Sequence[float]) -> list[float]:
-    """The world point whose camera coordinates are x: Rᵀ(x − T)."""
+    """The world point whose camera coordinates are x: Rᵀ(x − T), so that the centre is Rᵀ(0 − T) = −RᵀT."""
     R, T = [_f(r) for r in camera.R], _f(camera.T)
-    return [sum(R[k][i] * (x[k] - T[k]) for k in range(3)) for i in range(3)]
+    return matvec(transpose(R), [x[k] - T[k] for k in range(3)])
 
 
 def affine(X: Sequence[Any]) -> list[float] | None:
@@ -95,7 +86,7 @@ def _segment(line: Line3, stretch: float = 0.6) -> tuple[list[float], list[float
 
 
 def _frustum(ax: Any, camera: Camera, colour: str, label: str, size: float) -> None:
-    o = centre(camera)
+    o = _to_world(camera, [0.0, 0.0, 0.0])
     w = 0.5 * size
     corners = [_to_world(camera, [sx * w, sy * w, size]) for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
     for c in corners:
@@ -119,21 +110,17 @@ def _plane_patch(ax: Any, plane: Sequence[Any], around: Sequence[float], size: f
     t = (sum(n[i] * around[i] for i in range(3)) + d) / n2
     foot = [around[i] - t * n[i] for i in range(3)]
     helper = [1.0, 0.0, 0.0] if abs(a) < 0.9 * n2 ** 0.5 else [0.0, 1.0, 0.0]
-    u = _cross(n, helper)
+    u = cross(n, helper)
     u = _scale(u, size / _norm(u))
-    v = _cross(n, u)
+    v = cross(n, u)
     v = _scale(v, size / _norm(v))
     quad = [[foot[i] + su * u[i] + sv * v[i] for i in range(3)] for su, sv in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
     ax.add_collection3d(Poly3DCollection([quad], alpha=0.15, facecolor=colour, edgecolor=colour))
     ax.text(*quad[2], label, color=colour, fontsize=9)
 
 
-def _cross(u: Sequence[float], v: Sequence[float]) -> list[float]:
-    return [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
-
-
 def _norm(u: Sequence[float]) -> float:
-    return sum(x * x for x in u) ** 0.5
+    return dot(u, u) ** 0.5
 
 
 def _scale(u: Sequence[float], s: float) -> list[float]:
@@ -156,7 +143,7 @@ def scene_picture(cameras: Sequence[Camera], alt: str, points: Mapping[str, Vect
     points, lines, planes = points or {}, lines or {}, planes or {}
     fig = _figure()
     ax = fig.add_subplot(projection="3d")
-    centres = [centre(c) for c in cameras]
+    centres = [_to_world(c, [0.0, 0.0, 0.0]) for c in cameras]
     finite = {name: affine(X) for name, X in points.items()}
     segs = {name: _segment(L) for name, L in lines.items()}
     cloud = centres + [p for p in finite.values() if p is not None] + [q for s in segs.values() for q in s]
@@ -187,7 +174,7 @@ def scene_picture(cameras: Sequence[Camera], alt: str, points: Mapping[str, Vect
         ax.plot(*zip(*ends, strict=True), color="grey", lw=1.2, ls="-.", label="line through o1 and o2")
     if centre_plane and len(centres) >= 3:
         a, b, c = centres[:3]
-        n = _cross([b[i] - a[i] for i in range(3)], [c[i] - a[i] for i in range(3)])
+        n = cross([b[i] - a[i] for i in range(3)], [c[i] - a[i] for i in range(3)])
         if _norm(n) > 0:
             _plane_patch(ax, [*n, -sum(n[i] * a[i] for i in range(3))], a, 0.7 * span, "grey",
                          "plane of o1, o2, o3")
