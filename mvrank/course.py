@@ -23,14 +23,6 @@ from mvrank.proofs.verify import ClaimResult, StepRecord, run, summary
 STATUS_MIME = "application/vnd.mvrank.status+json"
 
 
-def _mark(s: StepRecord) -> str:
-    if s.error:
-        return "error"
-    if s.refutes:
-        return "refutes"
-    return "ok" if s.ok else "fails"
-
-
 @dataclass
 class Verdicts:
     """The statuses of one statement's claims, decided by `mvrank.proofs.verify` in this session."""
@@ -87,7 +79,7 @@ class Verdicts:
             if r.claim.note:
                 out.append(f"<p><i>Note.</i> {e(r.claim.note)}</p>")
             out.append("<ul>")
-            out += [f"<li>[{e(s.part)}, {e(s.kind)}, {_mark(s)}] {e(s.text)}: {e(s.error or s.detail)}</li>"
+            out += [f"<li>[{e(s.part)}, {e(s.kind)}, {s.mark}] {e(s.text)}: {e(s.error or s.detail)}</li>"
                     for s in r.steps]
             out.append("</ul></details>")
         return "\n".join(out)

@@ -64,6 +64,15 @@ class StepRecord:
     uses_statuses: tuple[str, ...] = ()
     seconds: float = 0.0
 
+    @property
+    def mark(self) -> str:
+        """How the step came out, in one word: error, refutes, ok or fails."""
+        if self.error:
+            return "error"
+        if self.refutes:
+            return "refutes"
+        return "ok" if self.ok else "fails"
+
     def to_json(self) -> dict[str, Any]:
         out: dict[str, Any] = {"part": self.part, "kind": self.kind, "text": self.text, "ok": self.ok,
                                "detail": self.detail}
@@ -341,8 +350,7 @@ def report(results: list[ClaimResult], quick: bool, seed: int) -> str:
         out.append("**Evidence.**")
         out.append("")
         for s in r.steps:
-            mark = "error" if s.error else ("refutes" if s.refutes else ("ok" if s.ok else "fails"))
-            out.append(f"- [{s.part}, {s.kind}, {mark}] {s.text}: {s.error or s.detail}")
+            out.append(f"- [{s.part}, {s.kind}, {s.mark}] {s.text}: {s.error or s.detail}")
         witness = next((s.data for s in r.steps if s.refutes), None)
         if witness:
             out += ["", "**Counterexample.**", "", "```json", json.dumps(witness, indent=1, ensure_ascii=False)[:4000],
