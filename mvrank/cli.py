@@ -263,9 +263,10 @@ def parser() -> argparse.ArgumentParser:
 
     v = sub.add_parser(
         "verify", help="the main job: every claim of the paper, its status and evidence",
-        description="Run the checks of every claim of the paper's numbered statements (lemma-1 … section-5.2; see "
+        description="Run the checks of every claim of the paper's numbered statements (lemma-1 … section-7; see "
                     "mvrank.proofs.registry) and print a table: claim, status (proved, verified, holds-generically, "
-                    "holds-set-theoretically, holds-after-saturation, false-as-stated, open), evidence, seconds. "
+                    "holds-set-theoretically, holds-after-saturation, false-as-stated, reproduced, not-reproduced, "
+                    "open), evidence, seconds. "
                     "Exit status 0 when every check ran, whatever the statuses; 1 when a check failed to run; 2 on bad "
                     "usage.")
     v.add_argument("--quick", action="store_true", help="every claim at reduced sizes (symbolic m ≤ 3, small sweeps)")
@@ -298,7 +299,12 @@ def parser() -> argparse.ArgumentParser:
                    help="refuse requests whose estimated size exceeds N terms (default 2e7)")
     d.set_defaults(run=_cmd_derive)
 
-    from mvrank import docs_command, import_command, tracks_command  # light: argparse only; numpy when they run
+    from mvrank import (  # light: argparse only; numpy when they run
+        docs_command,
+        import_command,
+        reproduce_command,
+        tracks_command,
+    )
     from mvrank.reference import commands as reference_commands  # light: the libraries load when validate runs
     from mvrank.symbolic import ideals_command  # light: argparse only; Singular is found when it runs
 
@@ -307,6 +313,7 @@ def parser() -> argparse.ArgumentParser:
     tracks_command.add_parser(sub)
     reference_commands.add_parser(sub)
     docs_command.add_parser(sub)
+    reproduce_command.add_parser(sub)
 
     w = sub.add_parser("sweep", help="check a claim on many generated scenes",
                        description="Check a statement of the paper (theorem-1, lemma-1 … lemma-4, corollary-2, "

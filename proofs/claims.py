@@ -8,7 +8,7 @@ images, generic or all configurations) and three lists of checks, built lazily f
 - `proof`: certificate steps (`mvrank.proofs.kernel`); if every one checks, the claim has the status `sense`
   (``proved``, or a weaker sense such as ``holds-set-theoretically`` when the certificate proves only that);
 - `refute`: witnesses and searches that would refute it (a `Witness` with ``refutes=True``, a `Search`);
-- `evidence`: numeric sweeps over the generators.
+- `evidence`: numeric sweeps over the generators, or the measurements of a re-run experiment (`Experiment`).
 
 `mvrank.proofs.verify.decide` turns the outcomes into a status (see `STATUSES`).
 """
@@ -27,6 +27,9 @@ STATUSES = {
     "holds-set-theoretically": "the zero sets agree (certificate); the ideal-theoretic reading is not decided here",
     "holds-after-saturation": "true after removing a stated locus (a membership certificate with a multiplier)",
     "false-as-stated": "a counterexample in exact numbers satisfies the hypotheses and violates the claim",
+    "reproduced": "the paper's experiment, re-run (seeded, at the stated size), measures what the text says",
+    "not-reproduced": "the paper's experiment, re-run (seeded, at the stated size), does not measure what the text "
+                      "says; the numbers are given",
     "open": "not decided by the toolkit; the reason is given",
 }
 
@@ -53,6 +56,11 @@ class Size:
     def trials(self) -> int:
         return 8 if self.quick else 200
 
+    @property
+    def experiment_trials(self) -> int:
+        """Trials per noise level of the paper's simulation (`mvrank reproduce section-7` runs 1000)."""
+        return 4 if self.quick else 50
+
 
 Builder = Callable[[Size], list[Step]]
 
@@ -72,7 +80,8 @@ class Claim:
     note: str = ""  # what a reader should know about the status (where the text is imprecise)
 
     def __post_init__(self) -> None:
-        if self.sense not in STATUSES or self.sense in ("false-as-stated", "open", "verified"):
+        if self.sense not in STATUSES or self.sense in ("false-as-stated", "open", "verified", "reproduced",
+                                                          "not-reproduced"):
             raise ValueError(f"{self.id}: a proof establishes proved or a weaker sense, not {self.sense!r}")
         if self.proof is None and self.refute is None and self.evidence is None and self.open_reason is None:
             raise ValueError(f"{self.id}: a claim needs checks or a reason why it is open")

@@ -454,6 +454,22 @@ class Sweep(Step):
 
 
 @dataclass
+class Experiment(Step):
+    """A claim about measurements (the paper's simulation): `measure()` runs a seeded experiment and returns
+    (holds, detail, data) — whether what the text says is what was measured, the numbers that say so, and the
+    record. It decides ``reproduced`` or ``not-reproduced``; it is never a proof and never a counterexample."""
+
+    text: str
+    measure: Callable[[], tuple[bool, str, dict[str, Any]]]
+    kind: str = "experiment"
+    certificate: bool = False
+
+    def check(self) -> Outcome:
+        holds, detail, data = self.measure()
+        return Outcome(holds, detail, data=data)
+
+
+@dataclass
 class Uses(Step):
     """The conclusion of another claim; checked after every claim ran (its status must be `statuses`)."""
 

@@ -16,7 +16,7 @@ IDS: tuple[str, ...] = (
     "lemma-2", "comment-2", "corollary-3", "comment-3", "corollary-4",
     "lemma-3", "lemma-4", "corollary-5", "corollary-6",
     "theorem-1", "corollary-7", "remark-1", "remark-2",
-    "section-5.1", "section-5.2",
+    "section-5.1", "section-5.2", "algorithm-1", "section-7",
 )
 
 

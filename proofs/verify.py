@@ -16,8 +16,10 @@ too). `decide` then gives the status:
 3. every proof step checks (and every step it `Uses` has an admissible status) → the claim's `sense`
    (``proved`` or a weaker sense the certificate shows, such as ``holds-after-saturation``);
 4. a proof that does not check, with no counterexample → ``open`` (the failing step is the reason);
-5. no proof, and searches or sweeps that ran without a counterexample → ``verified``;
-6. otherwise ``open`` with the claim's `open_reason`.
+5. no proof, and only `Experiment` checks (a re-run of the paper's simulation) → ``reproduced`` when every one
+   measures what the text says, else ``not-reproduced`` (with the numbers);
+6. no proof, and searches or sweeps that ran without a counterexample → ``verified``;
+7. otherwise ``open`` with the claim's `open_reason`.
 
 The JSON (`FORMAT`) holds no timings, so the same seed gives byte-identical JSON for any number of workers; the
 table and the Markdown report add the seconds each claim took.
@@ -195,6 +197,12 @@ def decide(result: ClaimResult, statuses: dict[str, str]) -> tuple[str, str]:
         why = "did not check" if failed else "is numeric evidence, not a certificate"
         return "open", f"proof step '{bad.text}' {why}: {bad.detail}; no counterexample found"
     checks = result.by_part("refute") + result.by_part("evidence")
+    experiments = [s for s in checks if s.kind == "experiment"]
+    if experiments and len(experiments) == len(checks):
+        bad_runs = [s for s in experiments if not s.ok]
+        if not bad_runs:
+            return "reproduced", "; ".join(s.detail for s in experiments)
+        return "not-reproduced", f"{bad_runs[0].text}: {bad_runs[0].detail}"
     if checks and all(s.ok for s in checks):
         return "verified", f"{len(checks)} check(s), no counterexample"
     if claim.open_reason:
@@ -278,6 +286,8 @@ def summary(r: ClaimResult) -> str:
             parts.append("search: counterexample" if s.refutes else f"search {s.data.get('trials', '?')}: none")
         elif s.kind == "witness":
             parts.append("counterexample" if s.refutes else "witness")
+        elif s.kind == "experiment":
+            parts.append(str(s.data.get("summary", "experiment")))
         else:
             parts.append(s.kind)
     if r.status in ("open", "error") and not parts:

@@ -1,0 +1,239 @@
+"""Bundle adjustment over points and lines: the nonlinear baseline Section 7's methods are compared with.
+
+Not in the paper; it is what a practitioner would run on the same features. The unknowns are the motions
+(R_i, T_i), i = 2 … m (R_i = exp(ω̂_i) R_i⁰, ω_i the update of the starting rotation), and the points X^j in the
+frame of view 1 (Π_1 = [I, 0] is held fixed). The residuals, in calibrated image units (× f for pixels), are
+
+- for every observed point: the reprojection error π(R_i X^j + T_i) − x_i^j (two coordinates);
+- for every observed line l_i^k and every point j on it (the edge's corners): the distance of the projected point
+  to the line, l_i^{kT} π(R_i X^j + T_i) / ‖(l_1, l_2)‖,
+
+minimised by `scipy.optimize.least_squares` (trust-region reflective) with the sparse Jacobian pattern given
+(each residual depends on one camera and one point), finite differences inside it. The global scale is left free
+(the gauge); the answer is reported in the scale λ_1^1 = 1 of Algorithm 1.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from mvrank.numeric.reconstruct import Features
+
+
+@dataclass(frozen=True)
+class Adjusted:
+    """Motions of views 2 … m and depths λ_1^j / λ_1^1 after adjustment; `points` in the frame of view 1 (same
+    scale); `rms` of the residuals in image units; `converged` when a tolerance (not the evaluation cap) stopped it."""
+
+    rotations: list[np.ndarray]
+    translations: list[np.ndarray]
+    depths: np.ndarray
+    points: np.ndarray
+    rms: float
+    evaluations: int
+    converged: bool
+
+    @property
+    def motions(self) -> list[tuple[np.ndarray, np.ndarray]]:
+        return list(zip(self.rotations, self.translations, strict=True))
+
+
+def rodrigues(w: np.ndarray) -> np.ndarray:
+    """exp(ŵ) for a stack of rotation vectors (k × 3) → (k × 3 × 3)."""
+    theta = np.linalg.norm(w, axis=-1)[..., None, None]
+    K = np.zeros(w.shape[:-1] + (3, 3))
+    K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -w[..., 2], w[..., 1], -w[..., 0]
+    K[..., 1, 0], K[..., 2, 0], K[..., 2, 1] = w[..., 2], -w[..., 1], w[..., 0]
+    small = theta < 1e-8
+    t = np.where(small, 1.0, theta)
+    a = np.where(small, 1.0 - theta**2 / 6.0, np.sin(t) / t)
+    b = np.where(small, 0.5 - theta**2 / 24.0, (1.0 - np.cos(t)) / t**2)
+    return np.eye(3) + a * K + b * (K @ K)
+
+
+def _observations(f: Features) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    vis = f.visible()
+    pv, pj = np.nonzero(vis)
+    uv = f.points[pv, pj, :2] / f.points[pv, pj, 2:3]
+    on_line: list[tuple[int, int]] = [(k, j) for j, ks in enumerate(f.incidence) for k in ks]
+    lk = np.array([k for k, _ in on_line], dtype=int)
+    lj = np.array([j for _, j in on_line], dtype=int)
+    lv = np.repeat(np.arange(f.views), len(on_line))
+    lk, lj = np.tile(lk, f.views), np.tile(lj, f.views)
+    coef = f.lines[lv, lk] if len(lk) else np.zeros((0, 3))
+    coef = coef / np.linalg.norm(coef[:, :2], axis=1, keepdims=True) if len(coef) else coef
+    return pv, pj, uv, lv, lj, coef
+
+
+def _left_jacobian(w: np.ndarray) -> np.ndarray:
+    """J_l(ω) with d/dω exp(ω̂)v = −(exp(ω̂)v)^ J_l(ω), for a stack of ω (k × 3)."""
+    theta = np.linalg.norm(w, axis=-1)[..., None, None]
+    K = rodrigues(np.zeros_like(w)) * 0
+    K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -w[..., 2], w[..., 1], -w[..., 0]
+    K[..., 1, 0], K[..., 2, 0], K[..., 2, 1] = w[..., 2], -w[..., 1], w[..., 0]
+    small = theta < 1e-6
+    t = np.where(small, 1.0, theta)
+    a = np.where(small, 0.5 - theta**2 / 24.0, (1.0 - np.cos(t)) / t**2)
+    b = np.where(small, 1.0 / 6.0 - theta**2 / 120.0, (t - np.sin(t)) / t**3)
+    return np.eye(3) + a * K + b * (K @ K)
+
+
+def bundle_adjust(f: Features, motions: Sequence[tuple[np.ndarray, np.ndarray]], depths: np.ndarray,
+                  max_evaluations: int = 100, tolerance: float = 1e-10, solver: str = "normal") -> Adjusted:
+    """Adjust motions (R_i, T_i), i = 2 … m, and the points λ_1^j x_1^j (from `depths`) to the features `f`.
+
+    The first point's depth coordinate is held at its starting value (the global scale, as in Comment 1); the
+    Jacobian is analytic and sparse (each residual row: one camera's six columns, one point's three).
+    ``solver="normal"`` (default) runs `levenberg_marquardt` on the sparse normal equations; ``solver="scipy"``
+    hands the same residuals and Jacobian to `scipy.optimize.least_squares` (trust-region reflective, LSMR), which
+    reaches the same minimum (the tests compare them) about ten times slower at this size.
+    """
+    from scipy.optimize import least_squares
+    from scipy.sparse import csr_matrix
+
+    m, n = f.views, f.n
+    R0 = np.stack([np.asarray(R, float) for R, _ in motions])
+    T0 = np.stack([np.asarray(T, float) for _, T in motions])
+    X0 = f.points[0] * np.asarray(depths, float)[:, None]
+    z_fixed = X0[0, 2]
+    pv, pj, uv, lv, lj, coef = _observations(f)
+    nc = 6 * (m - 1)
+    npar = nc + 3 * n - 1  # X^1_z is the gauge
+
+    def unpack(p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        cams = p[:nc].reshape(m - 1, 6)
+        R = np.concatenate([np.eye(3)[None], rodrigues(cams[:, :3]) @ R0])
+        T = np.concatenate([np.zeros((1, 3)), cams[:, 3:]])
+        X = np.insert(p[nc:], 2, z_fixed).reshape(n, 3)
+        return R, T, X, cams[:, :3]
+
+    # every residual row: its view, its point, and d r / d Y (Y = R_v X^j + T_v) through the projection
+    view = np.concatenate([np.repeat(pv, 2), lv])
+    pnt = np.concatenate([np.repeat(pj, 2), lj])
+    rows = np.arange(len(view))
+
+    def project(p: np.ndarray):
+        R, T, X, w = unpack(p)
+        Y = np.einsum("rab,rb->ra", R[view], X[pnt]) + T[view]
+        return R, T, X, w, Y
+
+    def residuals(p: np.ndarray) -> np.ndarray:
+        *_, Y = project(p)
+        proj = Y[:, :2] / Y[:, 2:3]
+        npnt = 2 * len(pv)
+        rp = (proj[:npnt:2] - uv).ravel() if npnt else np.zeros(0)
+        hp = proj[npnt:]
+        rl = coef[:, 0] * hp[:, 0] + coef[:, 1] * hp[:, 1] + coef[:, 2]
+        return np.concatenate([rp, rl])
+
+    # column pattern of every row: camera (view − 1) · 6 + 0 … 5 for views ≥ 2, then the point's columns
+    cam_cols = (np.maximum(view, 1) - 1)[:, None] * 6 + np.arange(6)
+    pcols = nc + 3 * pnt[:, None] + np.arange(3)
+    pcols = np.where(pcols > nc + 2, pcols - 1, pcols)  # after removing X^1_z
+    keep_p = ~((pnt[:, None] == 0) & (np.arange(3) == 2))
+    coord = np.concatenate([np.tile([0, 1], len(pv)), np.full(len(lv), -1)])
+
+    cam = view >= 1
+    r_index = np.concatenate([np.repeat(rows[cam], 6), np.repeat(rows, 3).reshape(-1, 3)[keep_p]])
+    c_index = np.concatenate([cam_cols[cam].ravel(), pcols[keep_p]])
+    # the CSR layout is the same at every evaluation: find once where each entry goes
+    layout = csr_matrix((np.arange(1, len(r_index) + 1, dtype=float), (r_index, c_index)), shape=(len(view), npar))
+    order = layout.data.astype(np.int64) - 1
+    pt = coord >= 0
+    ln = ~pt
+    c_pt = coord[pt]
+
+    def jacobian(p: np.ndarray) -> csr_matrix:
+        R, T, _, w, Y = project(p)
+        iz = 1.0 / Y[:, 2]
+        d = np.empty((len(view), 3))  # d r / d Y
+        d[pt] = 0.0
+        d[pt, c_pt] = iz[pt]
+        d[pt, 2] = -Y[pt, c_pt] * iz[pt] ** 2
+        d[ln, 0] = coef[:, 0] * iz[ln]
+        d[ln, 1] = coef[:, 1] * iz[ln]
+        d[ln, 2] = -(coef[:, 0] * Y[ln, 0] + coef[:, 1] * Y[ln, 1]) * iz[ln] ** 2
+        dX = np.einsum("ra,rab->rb", d, R[view])
+        # rotation: Y = exp(ω̂)R0 X + T, d/dω = −dᵀ(exp(ω̂) R0 X)^ J_l(ω) = (RX × d)ᵀ J_l(ω)
+        Jl = _left_jacobian(np.concatenate([np.zeros((1, 3)), w]))[view]
+        dw = np.einsum("rb,rbc->rc", np.cross(Y - T[view], d), Jl)
+        values = np.concatenate([np.concatenate([dw, d], axis=1)[cam].ravel(), dX[keep_p]])
+        J = layout.copy()
+        J.data = values[order]
+        return J
+
+    p0 = np.concatenate([np.concatenate([np.zeros((m - 1, 3)), T0], axis=1).ravel(), np.delete(X0.ravel(), 2)])
+    if solver == "scipy":
+        res = least_squares(residuals, p0, jac=jacobian, method="trf", x_scale="jac", ftol=tolerance,
+                            xtol=tolerance, gtol=tolerance, max_nfev=max_evaluations, tr_solver="lsmr")
+        x, fun, evaluations, converged = res.x, res.fun, int(res.nfev), bool(res.status > 0)
+    elif solver == "normal":
+        x, fun, evaluations, converged = levenberg_marquardt(residuals, jacobian, p0, max_evaluations, tolerance)
+    else:
+        raise ValueError(f"solver must be 'normal' or 'scipy', got {solver!r}")
+    R, T, X, _ = unpack(x)
+    lam = X[:, 2] / f.points[0, :, 2]
+    k = lam[0]
+    rms = float(np.sqrt(np.mean(fun**2))) if fun.size else 0.0
+    return Adjusted(list(R[1:]), [t / k for t in T[1:]], lam / k, X / k, rms, evaluations, converged)
+
+
+def levenberg_marquardt(fun, jac, x0: np.ndarray, max_evaluations: int, tolerance: float
+                        ) -> tuple[np.ndarray, np.ndarray, int, bool]:
+    """Levenberg–Marquardt on the normal equations (JᵀJ + μ diag(JᵀJ)) h = −Jᵀr with Nielsen's damping update
+    (Madsen, Nielsen, Tingleff, "Methods for non-linear least squares problems", 2004, Alg. 3.16). Stops when the
+    gradient, the step or the relative decrease of ‖r‖² is below `tolerance` (converged), or after
+    `max_evaluations` residual evaluations (not converged). Returns x, r(x), evaluations, converged."""
+    from scipy.linalg import LinAlgError, cho_factor, cho_solve
+
+    x = np.asarray(x0, float)
+    r = fun(x)
+    evaluations = 1
+    J = jac(x)
+    A = (J.T @ J).toarray()
+    g = J.T @ r
+    mu, nu = 1e-3, 2.0
+    cost = float(r @ r)
+    for _ in range(4 * max_evaluations):  # a failed factorisation raises μ without an evaluation: bounded too
+        if evaluations >= max_evaluations:
+            break
+        if np.max(np.abs(g)) <= tolerance * max(1.0, np.sqrt(cost)):
+            return x, r, evaluations, True
+        D = np.diag(np.maximum(np.diag(A), 1e-12))
+        try:
+            h = cho_solve(cho_factor(A + mu * D), -g)
+        except LinAlgError:
+            mu, nu = mu * nu, nu * 2
+            continue
+        if np.linalg.norm(h) <= tolerance * (np.linalg.norm(x) + tolerance):
+            return x, r, evaluations, True
+        x_new = x + h
+        r_new = fun(x_new)
+        evaluations += 1
+        new_cost = float(r_new @ r_new)
+        predicted = float(h @ (mu * (D @ h) - g))
+        rho = (cost - new_cost) / predicted if predicted > 0 else -1.0
+        if rho > 0:
+            done = cost - new_cost <= tolerance * cost
+            x, r, cost = x_new, r_new, new_cost
+            J = jac(x)
+            A = (J.T @ J).toarray()
+            g = J.T @ r
+            mu *= max(1.0 / 3.0, 1.0 - (2.0 * rho - 1.0) ** 3)
+            nu = 2.0
+            if done:
+                return x, r, evaluations, True
+        else:
+            mu, nu = mu * nu, nu * 2
+    return x, r, evaluations, False
+
+
+def hat_rows(v: np.ndarray) -> np.ndarray:
+    """v̂ for every row of v (k × 3) → (k × 3 × 3)."""
+    K = np.zeros(v.shape[:-1] + (3, 3))
+    K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -v[..., 2], v[..., 1], -v[..., 0]
+    K[..., 1, 0], K[..., 2, 0], K[..., 2, 1] = v[..., 2], -v[..., 1], v[..., 0]
+    return K
