@@ -146,7 +146,8 @@ def bundle_adjust(f: Features, motions: Sequence[tuple[np.ndarray, np.ndarray]],
     ln = ~pt
     c_pt = coord[pt]
 
-    def jacobian(p: np.ndarray) -> csr_matrix:
+    def jacobian_values(p: np.ndarray) -> np.ndarray:
+        """The nonzero entries of the Jacobian, in the order of (r_index, c_index)."""
         R, T, _, w, Y = project(p)
         iz = 1.0 / Y[:, 2]
         d = np.empty((len(view), 3))  # d r / d Y
@@ -160,9 +161,16 @@ def bundle_adjust(f: Features, motions: Sequence[tuple[np.ndarray, np.ndarray]],
         # rotation: Y = exp(ω̂)R0 X + T, d/dω = −dᵀ(exp(ω̂) R0 X)^ J_l(ω) = (RX × d)ᵀ J_l(ω)
         Jl = _left_jacobian(np.concatenate([np.zeros((1, 3)), w]))[view]
         dw = np.einsum("rb,rbc->rc", np.cross(Y - T[view], d), Jl)
-        values = np.concatenate([np.concatenate([dw, d], axis=1)[cam].ravel(), dX[keep_p]])
+        return np.concatenate([np.concatenate([dw, d], axis=1)[cam].ravel(), dX[keep_p]])
+
+    def jacobian(p: np.ndarray) -> csr_matrix:
         J = layout.copy()
-        J.data = values[order]
+        J.data = jacobian_values(p)[order]
+        return J
+
+    def dense_jacobian(p: np.ndarray) -> np.ndarray:
+        J = np.zeros((len(view), npar))
+        J[r_index, c_index] = jacobian_values(p)
         return J
 
     p0 = np.concatenate([np.concatenate([np.zeros((m - 1, 3)), T0], axis=1).ravel(), np.delete(X0.ravel(), 2)])
@@ -171,7 +179,8 @@ def bundle_adjust(f: Features, motions: Sequence[tuple[np.ndarray, np.ndarray]],
                             xtol=tolerance, gtol=tolerance, max_nfev=max_evaluations, tr_solver="lsmr")
         x, fun, evaluations, converged = res.x, res.fun, int(res.nfev), bool(res.status > 0)
     elif solver == "normal":
-        x, fun, evaluations, converged = levenberg_marquardt(residuals, jacobian, p0, max_evaluations, tolerance)
+        x, fun, evaluations, converged = levenberg_marquardt(residuals, dense_jacobian, p0, max_evaluations,
+                                                             tolerance)
     else:
         raise ValueError(f"solver must be 'normal' or 'scipy', got {solver!r}")
     R, T, X, _ = unpack(x)
@@ -183,7 +192,8 @@ def bundle_adjust(f: Features, motions: Sequence[tuple[np.ndarray, np.ndarray]],
 
 def levenberg_marquardt(fun, jac, x0: np.ndarray, max_evaluations: int, tolerance: float
                         ) -> tuple[np.ndarray, np.ndarray, int, bool]:
-    """Levenberg–Marquardt on the normal equations (JᵀJ + μ diag(JᵀJ)) h = −Jᵀr with Nielsen's damping update
+    """Levenberg–Marquardt on the normal equations (JᵀJ + μ diag(JᵀJ)) h = −Jᵀr (J dense: at this size a dense
+    JᵀJ is cheaper than a sparse product) with Nielsen's damping update
     (Madsen, Nielsen, Tingleff, "Methods for non-linear least squares problems", 2004, Alg. 3.16). Stops when the
     gradient, the step or the relative decrease of ‖r‖² is below `tolerance` (converged), or after
     `max_evaluations` residual evaluations (not converged). Returns x, r(x), evaluations, converged."""
@@ -193,8 +203,7 @@ def levenberg_marquardt(fun, jac, x0: np.ndarray, max_evaluations: int, toleranc
     r = fun(x)
     evaluations = 1
     J = jac(x)
-    A = (J.T @ J).toarray()
-    g = J.T @ r
+    A, g = J.T @ J, J.T @ r
     mu, nu = 1e-3, 2.0
     cost = float(r @ r)
     for _ in range(4 * max_evaluations):  # a failed factorisation raises μ without an evaluation: bounded too
@@ -220,8 +229,7 @@ def levenberg_marquardt(fun, jac, x0: np.ndarray, max_evaluations: int, toleranc
             done = cost - new_cost <= tolerance * cost
             x, r, cost = x_new, r_new, new_cost
             J = jac(x)
-            A = (J.T @ J).toarray()
-            g = J.T @ r
+            A, g = J.T @ J, J.T @ r
             mu *= max(1.0 / 3.0, 1.0 - (2.0 * rho - 1.0) ** 3)
             nu = 2.0
             if done:

@@ -239,17 +239,18 @@ class Factorization:
         k = max(len(x) for x in sel)
         Q = len(sel)
         self.owner = owner
+        self.sizes = [len(x) for x in sel]
         self.a, self.b = np.zeros((Q, k, 9)), np.zeros((Q, k, 3))
         self.point = np.full((Q, k), n)  # padding rows belong to a dummy point n
         for q, x in enumerate(sel):
             r = rows[owner[q]]
             self.a[q, :len(x)], self.b[q, :len(x)], self.point[q, :len(x)] = r.a[x], r.b[x], r.point[x]
-        self.flat_point = (self.point + (n + 1) * owner[:, None]).ravel()
-        ab = np.concatenate([self.a, self.b], axis=2)
-        one_hot = np.zeros((Q, n + 1, k))
-        for q in range(Q):
-            one_hot[q, self.point[q], np.arange(k)] = 1.0
-        per_point = (one_hot @ np.einsum("qra,qrb->qrab", ab, ab).reshape(Q, k, 144))[:, :n].reshape(Q, n, 12, 12)
+        per_point = np.zeros((Q, n, 12, 12))
+        for q, x in enumerate(sel):  # unpadded, so that a problem's numbers do not depend on the batch around it
+            ab = np.concatenate([self.a[q, :len(x)], self.b[q, :len(x)]], axis=1)
+            one_hot = np.zeros((n, len(x)))
+            one_hot[self.point[q, :len(x)], np.arange(len(x))] = 1.0
+            per_point[q] = (one_hot @ np.einsum("ra,rb->rab", ab, ab).reshape(len(x), 144)).reshape(n, 12, 12)
         quadratic, linear, constant = (np.zeros_like(per_point) for _ in range(3))
         quadratic[:, :, :9, :9] = per_point[:, :, :9, :9]
         linear[:, :, :9, 9:], linear[:, :, 9:, :9] = per_point[:, :, :9, 9:], per_point[:, :, 9:, :9]
@@ -262,53 +263,70 @@ class Factorization:
     def _fail(self, p: int, error: InputError) -> None:
         self.errors.setdefault(int(p), error)
 
-    def _rank(self, weak: np.ndarray, ratio: np.ndarray) -> None:
-        for q in np.flatnonzero(weak):
+    def _rank(self, weak: np.ndarray, ratio: np.ndarray, rows: np.ndarray) -> None:
+        for w in np.flatnonzero(weak):
+            q = rows[w]
             i = q % (self.m - 1) + 2
-            self._fail(self.owner[q], InputError("points", f"P_{i} has rank < 11 (σ_11/σ_1 = {ratio[q]:.1e}): the "
+            self._fail(self.owner[q], InputError("points", f"P_{i} has rank < 11 (σ_11/σ_1 = {ratio[w]:.1e}): the "
                                                            f"features of view {i} do not determine (R_{i}, T_{i})"))
 
     def p_matrices(self, depths: np.ndarray) -> np.ndarray:
         lam = np.concatenate([depths, np.zeros((self.P, 1))], axis=1)[self.owner[:, None], self.point]
         return np.concatenate([self.a * lam[..., None], self.b], axis=2)
 
-    def motions(self, depths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        u = np.concatenate([depths * depths, depths, np.ones_like(depths)], axis=1)[self.owner]
-        G = (self.gram @ u[:, :, None]).reshape(-1, 12, 12)
+    def rows_of(self, problems: np.ndarray) -> np.ndarray:
+        """The (problem, view) matrices of `problems`, in order."""
+        return (problems[:, None] * (self.m - 1) + np.arange(self.m - 1)).ravel()
+
+    def motions(self, depths: np.ndarray, problems: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Steps 2–3 for `problems` (indices), from their depths (len(problems) × n)."""
+        q = self.rows_of(problems)
+        u = np.concatenate([depths * depths, depths, np.ones_like(depths)], axis=1)
+        G = (self.gram[q] @ np.repeat(u, self.m - 1, axis=0)[:, :, None]).reshape(-1, 12, 12)
         w, V = np.linalg.eigh(G)
         weak = w[:, 1] <= RANK_TOL**2 * w[:, -1]  # σ_11 ≤ RANK_TOL σ_1, on the squares
         if weak.any():
-            self._rank(weak, np.sqrt(np.maximum(w[:, 1], 0.0) / w[:, -1]))
+            self._rank(weak, np.sqrt(np.maximum(w[:, 1], 0.0) / w[:, -1]), q)
         return project_motions(V[:, :, 0])
 
     def exact_motions(self, depths: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        _, s, Vt = np.linalg.svd(self.p_matrices(depths), full_matrices=False)
+        P = self.p_matrices(depths)
+        s, v = np.zeros((len(P), 12)), np.zeros((len(P), 12))
+        for q, rows in enumerate(self.sizes):  # each P_i without its padding: the same SVD as for it alone
+            _, s[q], Vt = np.linalg.svd(P[q, :rows], full_matrices=False)
+            v[q] = Vt[-1]
         weak = s[:, 10] <= RANK_TOL * s[:, 0]
         if weak.any():
-            self._rank(weak, s[:, 10] / s[:, 0])
-        return (*project_motions(Vt[:, -1]), s)
+            self._rank(weak, s[:, 10] / s[:, 0], np.arange(len(s)))
+        return (*project_motions(v), s)
 
-    def depths(self, R: np.ndarray, T: np.ndarray) -> np.ndarray:
-        a = (self.a @ R.reshape(-1, 9, 1)).ravel()
-        b = (self.b @ T[:, :, None]).ravel()
-        size = self.P * (self.n + 1)
-        num = np.bincount(self.flat_point, weights=a * b, minlength=size).reshape(self.P, -1)[:, :self.n]
-        den = np.bincount(self.flat_point, weights=a * a, minlength=size).reshape(self.P, -1)[:, :self.n]
-        for p, j in zip(*np.nonzero(den <= 0), strict=True):
+    def depths(self, R: np.ndarray, T: np.ndarray, problems: np.ndarray) -> np.ndarray:
+        """Step 4 for `problems` at their motions (R, T stacked per (problem, view))."""
+        q = self.rows_of(problems)
+        # elementwise products summed along the short axis: each row's sum in the same order whatever the padding
+        # (a BLAS matrix-vector product may block differently for a different number of rows)
+        a = (self.a[q] * R.reshape(-1, 1, 9)).sum(axis=2).ravel()
+        b = (self.b[q] * T[:, None, :]).sum(axis=2).ravel()
+        local = (self.point[q] + (self.n + 1) * np.repeat(np.arange(len(problems)), self.m - 1)[:, None]).ravel()
+        size = len(problems) * (self.n + 1)
+        num = np.bincount(local, weights=a * b, minlength=size).reshape(len(problems), -1)[:, :self.n]
+        den = np.bincount(local, weights=a * a, minlength=size).reshape(len(problems), -1)[:, :self.n]
+        for k, j in zip(*np.nonzero(den <= 0), strict=True):
+            p = problems[k]
             self._fail(p, InputError("points", f"point {j}: M^j has a zero first column at the current motion (the "
                                                "point is on the baseline or unseen in views 2 … m): its depth is not "
                                                "determined"))
         return -num / np.where(den > 0, den, 1.0)
 
-    def normalised(self, depths: np.ndarray) -> np.ndarray:
+    def normalised(self, depths: np.ndarray, problems: np.ndarray) -> np.ndarray:
         """Step 4's normalisation λ_1^1 = 1 (Comment 1): α divided by its first depth, whatever its sign (a
         negative λ_1^1 flips every depth and, at the next round, the sign of every T_i, which the round after
         corrects); a problem whose λ_1^1 is 0 or whose depths are not finite fails."""
         first = depths[:, :1]
         bad = ~(np.isfinite(first[:, 0]) & (np.abs(first[:, 0]) > 1e-300)) | ~np.all(np.isfinite(depths), axis=1)
-        for p in np.flatnonzero(bad):
-            self._fail(p, InputError("points", f"the first point's depth became {first[p, 0]:.3g}: λ_1^1 = 1 "
-                                               "cannot be imposed"))
+        for k in np.flatnonzero(bad):
+            self._fail(problems[k], InputError("points", f"the first point's depth became {first[k, 0]:.3g}: "
+                                                         "λ_1^1 = 1 cannot be imposed"))
         return depths / np.where(bad[:, None], 1.0, first)
 
 
@@ -372,27 +390,29 @@ def algorithm_1_batch(problems: Sequence[tuple[Features, bool, np.ndarray]], *, 
     start = np.stack([np.asarray(a, float) for _, _, a in problems])
     if start.shape != (len(problems), n):
         raise InputError("depths", f"expected {n} initial depths per problem")
-    lam = work.normalised(start * scale)  # along unit rays when normalised
+    everyone = np.arange(len(problems))
+    lam = work.normalised(start * scale, everyone)  # along unit rays when normalised
     used = lam.copy()
     history: list[list[float]] = [[] for _ in problems]
     active = np.ones(len(problems), bool)
     for _ in range(max_iterations):
-        active &= ~np.isin(np.arange(len(problems)), list(work.errors))
-        if not active.any():
+        active &= ~np.isin(everyone, list(work.errors))
+        live = np.flatnonzero(active)
+        if not live.size:
             break
-        new = work.normalised(work.depths(*work.motions(lam)))
-        delta = np.linalg.norm(new - lam, axis=1)
-        for k in np.flatnonzero(active):
-            history[k].append(float(delta[k]))
-        ok = active & ~np.isin(np.arange(len(problems)), list(work.errors))
-        used[ok], lam[ok] = lam[ok], new[ok]
-        active = ok & (delta > epsilon)
+        new = work.normalised(work.depths(*work.motions(lam[live], live), live), live)
+        delta = np.linalg.norm(new - lam[live], axis=1)
+        ok = ~np.isin(live, list(work.errors))
+        for k, d in zip(live, delta, strict=True):
+            history[k].append(float(d))
+        used[live[ok]], lam[live[ok]] = lam[live[ok]], new[ok]
+        active[live] = ok & (delta > epsilon)
     for k in work.errors:  # a failed problem keeps harmless numbers, so that the batched calls below stay finite
         used[k] = lam[k] = 1.0
     # the last round's steps 2–4 again with the SVD of P_i itself: the rounds above use PᵢᵀPᵢ (a 12 × 12 problem,
     # faster, but it squares the condition number), the answer is given to the precision of P_i
     R, T, s = work.exact_motions(used)
-    final = work.normalised(work.depths(R, T))
+    final = work.normalised(work.depths(R, T, everyone), everyone)
     for k in range(len(problems)):
         if k in work.errors:
             results[k] = results[k] or work.errors[k]

@@ -169,14 +169,14 @@ def observe(scene: Scene, point_px: float, line_deg: float, rng: np.random.Gener
 
 
 def rotation_error(R: np.ndarray, R_hat: np.ndarray) -> float:
-    """arccos((tr(R R̂ᵀ) − 1)/2) in degrees."""
-    return math.degrees(math.acos(float(np.clip((np.trace(R @ R_hat.T) - 1.0) / 2.0, -1.0, 1.0))))
+    """arccos((tr(R R̂ᵀ) − 1)/2) in degrees, computed as 2 arcsin(‖R − R̂‖_F / (2√2)) — the same angle
+    (‖R − R̂‖_F² = 2(3 − tr(R R̂ᵀ)) = 8 sin²(θ/2)), without arccos's loss of half the digits near 0."""
+    return math.degrees(2.0 * math.asin(min(1.0, float(np.linalg.norm(R - R_hat)) / (2.0 * math.sqrt(2.0)))))
 
 
 def translation_error(T: np.ndarray, T_hat: np.ndarray) -> float:
-    """The angle between T and T̂ in degrees."""
-    c = float(T @ T_hat) / (np.linalg.norm(T) * np.linalg.norm(T_hat))
-    return math.degrees(math.acos(max(-1.0, min(1.0, c))))
+    """The angle between T and T̂ in degrees (atan2(‖T × T̂‖, T · T̂): accurate near 0 and 180°)."""
+    return math.degrees(math.atan2(float(np.linalg.norm(np.cross(T, T_hat))), float(T @ T_hat)))
 
 
 def structure_error(alpha: np.ndarray, alpha_hat: np.ndarray) -> float:

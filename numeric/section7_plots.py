@@ -1,12 +1,14 @@
 """Pictures of Section 7.1's experiment, in the manner of the paper's Figs. 13–15 (needs matplotlib).
 
-- `plot_views`: the four views in normalised image coordinates, true corners (circles) and edges (dotted) beside
-  the noisy observations (dots, solid lines) of one trial (Fig. 13);
-- `plot_motion`: rotation and translation errors of motions 1–2 and 1–4 against the point noise, the median of
-  each method with its quartile band (Fig. 14);
-- `plot_structure`: the structure error ‖α − α̂‖/‖α‖ against the noise, the same way (Fig. 15).
+- `views_figure` / `plot_views`: the four views in normalised image coordinates, true corners (circles) and
+  edges (dotted) beside the noisy observations (dots, solid lines) of one trial (Fig. 13);
+- `motion_figure` / `plot_motion`: rotation and translation errors of motions 1–2 and 1–4 against the point
+  noise, the median of each method with its quartile band (Fig. 14);
+- `structure_figure` / `plot_structure`: the structure error ‖α − α̂‖/‖α‖ against the noise, the same way
+  (Fig. 15).
 
-Every figure is written atomically as PNG with no timestamp in its metadata, so the same results give the same bytes.
+The ``*_figure`` functions return a matplotlib `Figure` (for a notebook's `mvrank.drawing.Picture`); the ``plot_*``
+ones write it atomically as PNG with no timestamp in its metadata, so the same results give the same bytes.
 """
 
 from __future__ import annotations
@@ -24,15 +26,12 @@ LABELS = {"eight-point": "8-point (pairwise)", "points": "Algorithm 1, points on
           "bundle": "bundle adjustment"}
 
 
-def _pyplot() -> Any:
+def _figure(width: float, height: float) -> Any:
     try:
-        import matplotlib
+        from matplotlib.figure import Figure  # not pyplot: no global state, no display backend
     except ImportError as exc:  # pragma: no cover - the plots extra is part of the test extras
         raise RuntimeError("the figures need matplotlib: pip install 'mvrank[plots]' (or pass --no-plots)") from exc
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
+    return Figure(figsize=(width, height))
 
 
 def save_png(fig: Any, path: str | Path) -> None:
@@ -55,15 +54,14 @@ def save_png(fig: Any, path: str | Path) -> None:
         raise
 
 
-def plot_views(path: str | Path, seed: int = 0, point_px: float = 5.0,
-               line_deg_at_5px: float = s7.LINE_DEG_AT_5PX) -> None:
-    """Fig. 13: the four views of the four cubes, true (circles, dotted) and noisy (dots, solid), one trial."""
-    plt = _pyplot()
+def views_figure(seed: int = 0, point_px: float = 5.0, line_deg_at_5px: float = s7.LINE_DEG_AT_5PX) -> Any:
+    """Fig. 13: the four views of the four cubes, true (circles, dotted) and noisy (dots, solid), one draw."""
     scene = s7.paper_scene()
     rng = np.random.default_rng([seed, 0, 0, 13])
     f = s7.observe(scene, point_px, s7.line_noise(point_px, line_deg_at_5px), rng)
     x = scene.images()
-    fig, axes = plt.subplots(2, 2, figsize=(9, 9))
+    fig = _figure(9, 9)
+    axes = fig.subplots(2, 2)
     for i, ax in enumerate(axes.ravel()):
         for a, b in scene.edges:
             ax.plot(x[i, [a, b], 0], x[i, [a, b], 1], ":", color="0.5", lw=0.8)
@@ -87,8 +85,7 @@ def plot_views(path: str | Path, seed: int = 0, point_px: float = 5.0,
                  f"solid lines observed\nwith {point_px:g} px point noise and "
                  f"{s7.line_noise(point_px, line_deg_at_5px):g}° line noise", fontsize=10)
     fig.tight_layout()
-    save_png(fig, path)
-    plt.close(fig)
+    return fig
 
 
 def _bands(ax: Any, summary: dict[str, Any], key: str, methods: Sequence[str], ylabel: str) -> None:
@@ -106,11 +103,11 @@ def _bands(ax: Any, summary: dict[str, Any], key: str, methods: Sequence[str], y
     ax.grid(alpha=0.3)
 
 
-def plot_motion(summary: dict[str, Any], path: str | Path, methods: Sequence[str] = s7.METHODS) -> None:
+def motion_figure(summary: dict[str, Any], methods: Sequence[str] = s7.METHODS) -> Any:
     """Fig. 14: rotation and translation errors of motions 1–2 and 1–4 (median, quartile band) against noise."""
-    plt = _pyplot()
     last = len(s7.MOTIONS) + 1
-    fig, axes = plt.subplots(2, 2, figsize=(10, 8))
+    fig = _figure(10, 8)
+    axes = fig.subplots(2, 2)
     for ax, (measure, k) in zip(axes.ravel(), [("rotation", 2), ("rotation", last), ("translation", 2),
                                                 ("translation", last)], strict=True):
         _bands(ax, summary, f"{measure}-1-{k}", methods, f"{measure} error (degrees)")
@@ -118,17 +115,28 @@ def plot_motion(summary: dict[str, Any], path: str | Path, methods: Sequence[str
     axes[0, 0].legend(fontsize=8)
     fig.suptitle("Motion estimate error against noise: median and quartiles of each method", fontsize=10)
     fig.tight_layout()
-    save_png(fig, path)
-    plt.close(fig)
+    return fig
 
 
-def plot_structure(summary: dict[str, Any], path: str | Path, methods: Sequence[str] = s7.METHODS) -> None:
+def structure_figure(summary: dict[str, Any], methods: Sequence[str] = s7.METHODS) -> Any:
     """Fig. 15: ‖α − α̂‖/‖α‖ in percent against noise (median, quartile band)."""
-    plt = _pyplot()
-    fig, ax = plt.subplots(figsize=(7, 5))
+    fig = _figure(7, 5)
+    ax = fig.subplots()
     _bands(ax, summary, "structure", methods, "‖α − α̂‖ / ‖α‖ (%)")
     ax.set_title("Structure estimate error against noise: median and quartiles")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    save_png(fig, path)
-    plt.close(fig)
+    return fig
+
+
+def plot_views(path: str | Path, seed: int = 0, point_px: float = 5.0,
+               line_deg_at_5px: float = s7.LINE_DEG_AT_5PX) -> None:
+    save_png(views_figure(seed, point_px, line_deg_at_5px), path)
+
+
+def plot_motion(summary: dict[str, Any], path: str | Path, methods: Sequence[str] = s7.METHODS) -> None:
+    save_png(motion_figure(summary, methods), path)
+
+
+def plot_structure(summary: dict[str, Any], path: str | Path, methods: Sequence[str] = s7.METHODS) -> None:
+    save_png(structure_figure(summary, methods), path)
