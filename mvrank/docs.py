@@ -36,7 +36,7 @@ ORDER: tuple[str, ...] = (
     "lemma-2", "corollary-3", "corollary-4",
     "lemma-3", "lemma-4", "corollary-5", "corollary-6",
     "theorem-1", "corollary-7", "remarks",
-    "section-5",
+    "section-5", "section-7",
     "validate",
 )
 

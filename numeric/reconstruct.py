@@ -15,16 +15,25 @@ P_i is not a second writing of M: M^j is linear in (R_i, T_i), so the rows of vi
 camera (E_ab, 0) (E_ab the matrix unit) are the coefficients of r_ab, and at (0, e_c) those of t_c; P_i's rows are
 λ_1^j times the former beside the latter (`rank_condition_rows`). The same coefficients give M^j at the current
 motion in step 4. The points-only variant (``lines=False``) drops the line rows, as the paper's "Point feature only"
-algorithm does.
+algorithm does. (62) prints the first block of a point row as λ_1^j x̂_1^j ∗ x_1^{jT}; it is x̂_i^j (the image in
+view i), as (61) and the row "λ_1^j x̂_2^j R_2 x_1^j + x̂_2^j T_2 = 0" before it say.
 
-Readings where the text is not explicit (each is a parameter):
+Readings where the text is not explicit:
 - step 4 solves M^j α^j = 0 in least squares with α^j's second entry 1, the form in which the paper writes α^j
-  (λ_1^j = −aᵀb / aᵀa for M^j = [a b]);
+  (λ_1^j = −aᵀb / aᵀa for M^j = [a b]); the total-least-squares kernel (smallest right singular vector) was tried
+  and loses the scale more often in the Section 7 scene;
+- "normalize so that λ_1^1 = 1" divides α by its first depth whatever its sign (a negative λ_1^1 is corrected at the
+  next round, see `Factorization.normalised`); only λ_1^1 = 0 stops the iteration;
 - the normalisation of image coordinates "recommended" after (64) is taken as scaling every x_i^j and l_i^{kj} to
-  unit length (a row scaling of M^j and P_i: it leaves their exact kernels alone, weights the rows evenly, and keeps
-  calibrated coordinates, which the SO(3) projection (64) needs); the eight-point step uses Hartley's normalisation;
-- ε is absolute on the normalised α (λ_1^1 = 1), default 1e-10, with at most `max_iterations` rounds; a run that
-  stops at the cap says so (`converged` False), it is never reported as converged.
+  unit length (``normalize=True``: a row scaling of M^j and P_i that leaves their exact kernels alone, weights the
+  rows evenly and keeps calibrated coordinates, which the SO(3) projection (64) needs); the eight-point step uses
+  Hartley's normalisation;
+- ε is absolute on the normalised α, with at most `max_iterations` rounds; a run stopped at the cap says so
+  (`converged` False), it is never reported as converged.
+
+Steps 2–3 are solved from PᵢᵀPᵢ assembled from per-point Gram blocks (a 12 × 12 eigenproblem per view, batched
+over many problems in `algorithm_1_batch`); the final round is redone from the SVD of P_i itself, so the answer has
+the precision of P_i. A problem's numbers do not depend on the batch it runs in (the tests compare).
 
 Lines enter through the points they pass through (the rows l_i^{kj T} of M^j); a line with no point on it would need
 D_1 = l̂_1 (the paper refers to Ma et al. 2001 for that case) and is not used here.

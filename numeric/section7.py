@@ -198,7 +198,7 @@ def errors(scene: Scene, motions: Sequence[tuple[np.ndarray, np.ndarray]], depth
 
 
 #: Algorithm 1's stopping rule (step 5) and cap, and the bundle adjustment's tolerance, in the experiment
-EPSILON, MAX_ITERATIONS, BUNDLE_TOLERANCE, BUNDLE_EVALUATIONS = 1e-6, 200, 1e-6, 50
+EPSILON, MAX_ITERATIONS, BUNDLE_TOLERANCE, BUNDLE_EVALUATIONS = 1e-6, 200, 1e-6, 30
 
 
 def run_methods(scene: Scene, observed: Sequence[Features], methods: Sequence[str] = METHODS,

@@ -77,6 +77,12 @@ EXPECTED = {
     "section-5.2/rank-one-iff": "false-as-stated",
     "section-5.2/eq59": "verified",
     "section-5.2/generic-rank-two": "proved",
+    "algorithm-1/kernel": "proved",
+    "algorithm-1/p-rank": "holds-generically",
+    "algorithm-1/recovery": "verified",
+    # measured (8 trials per noise level with --quick; mvrank.proofs.section_7)
+    "section-7/mixed-improves": "not-reproduced",
+    "section-7/converges": "not-reproduced",
 }
 
 # verified by Gröbner bases (mvrank.proofs.ideal_steps); without Singular they stay open

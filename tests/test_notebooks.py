@@ -28,7 +28,7 @@ DESIGN = Path(__file__).resolve().parent.parent.parent / "shared" / "DESIGN.md"
 # The statement ids of DESIGN.md ("Statements, by id"), with its example equation ids; where DESIGN.md is at hand
 # a test checks this list against it.
 DESIGN_IDS = (*registry.IDS, "algorithm-1", "section-7", "eq-19", "eq-41", "eq-46", "eq-49")
-UNREGISTERED = ("algorithm-1", "section-7")
+UNREGISTERED: tuple[str, ...] = ()
 
 
 @pytest.fixture(scope="session")

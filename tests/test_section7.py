@@ -171,3 +171,74 @@ def test_reproduce_unknown_experiment(capsys):
     with pytest.raises(SystemExit) as info:
         main(["reproduce", "section-8"])
     assert info.value.code == 2
+
+
+# --- the verdict on the claims (proofs/section_7.py) -----------------------------------------------------------
+
+
+def _records(better: str, worse: str, trials: int = 30, converged: bool = True) -> tuple[dict, ...]:
+    """Synthetic records: `better` has half the error of `worse` in every estimate, with noise."""
+    rng = np.random.default_rng(0)
+    out = []
+    for lv in range(len(s7.LEVELS_PX)):
+        for t in range(trials):
+            base = rng.uniform(1, 2, 7) * (lv + 1)
+            rec = {}
+            for name in s7.METHODS:
+                f = 0.5 if name == better else 1.0 if name == worse else 1.5
+                v = base * f
+                rec[name] = {"rotation": list(v[:3]), "translation": list(v[3:6]), "structure": float(v[6]),
+                             "converged": converged}
+            out.append({"level": lv, "trial": t, "methods": rec})
+    return tuple(out)
+
+
+@pytest.mark.parametrize("better,worse,holds", [("mixed", "points", True), ("points", "mixed", False)])
+def test_mixed_improves_says_what_the_numbers_say(monkeypatch, better, worse, holds):
+    from mvrank.proofs import section_7
+    from mvrank.proofs.claims import Size
+
+    monkeypatch.setattr(section_7, "measured", lambda trials, seed: _records(better, worse))
+    ok, detail, data = section_7.mixed_improves_measure(Size(quick=True))
+    assert ok is holds
+    assert ("in 35 of 35" in detail) is holds and len(data["mixed_vs_points"]) == 35
+    if holds:
+        assert all(r["p"] < 0.05 and r["ratio"] == pytest.approx(0.5) for r in data["mixed_vs_points"])
+
+
+@pytest.mark.parametrize("converged,holds", [(True, True), (False, False)])
+def test_converges_needs_the_stopping_rule_and_a_better_estimate(monkeypatch, converged, holds):
+    from mvrank.proofs import section_7
+    from mvrank.proofs.claims import Size
+
+    # the iterative variants beat the eight-point start (factor 1.5 for the others, 0.5 for "mixed")
+    monkeypatch.setattr(section_7, "measured", lambda trials, seed: _records("mixed", "points", converged=converged))
+    ok, detail, data = section_7.converges_measure(Size(quick=True))
+    assert ok is holds
+    assert data["converged"] == {"points": float(converged), "mixed": float(converged)}
+
+
+def test_converges_fails_when_the_start_is_better(monkeypatch):
+    from mvrank.proofs import section_7
+    from mvrank.proofs.claims import Size
+
+    monkeypatch.setattr(section_7, "measured", lambda trials, seed: _records("eight-point", "points"))
+    ok, detail, _ = section_7.converges_measure(Size(quick=True))
+    assert not ok and "0 of 14 (points only)" in detail
+
+
+def test_experiment_steps_decide_reproduced_or_not():
+    from mvrank.proofs import verify
+    from mvrank.proofs.claims import Claim, Size, Statement
+    from mvrank.proofs.kernel import Experiment
+
+    for holds, status in ((True, "reproduced"), (False, "not-reproduced")):
+        claim = Claim("section-7/x", "c", "q", "r", (),
+                      evidence=lambda size, h=holds: [Experiment("e", lambda: (h, "the numbers", {"summary": "s"}))])
+        records, _ = verify.check(claim, Size(quick=True))
+        assert [r.refutes for r in records] == [False] and records[0].ok is holds
+        result = verify.ClaimResult(Statement("section-7", "t", "q", (claim,)), claim, records, 0.0)
+        got, reason = verify.decide(result, {})
+        assert got == status and "the numbers" in reason
+        result.status, result.reason = got, reason
+        assert verify.summary(result) == "s"

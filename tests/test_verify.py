@@ -56,8 +56,9 @@ def test_claim_ids_are_unique_and_every_uses_step_cites_a_claim():
 def test_every_status_is_the_expected_one_and_every_step_holds(quick):
     assert {r.claim.id: r.status for r in quick} == EXPECTED
     for r in quick:
-        for s in r.steps:
-            assert s.ok, (r.claim.id, s.part, s.text, s.detail)
+        for s in r.steps:  # an experiment that does not measure what the text says is a finding, not a failure
+            assert s.ok or (s.kind == "experiment" and r.status == "not-reproduced"), (r.claim.id, s.part, s.text,
+                                                                                      s.detail)
 
 
 def test_every_claim_has_a_status_with_evidence(quick):
