@@ -9,8 +9,8 @@ frame of view 1 (Π_1 = [I, 0] is held fixed). The residuals, in calibrated imag
   to the line, l_i^{kT} π(R_i X^j + T_i) / ‖(l_1, l_2)‖,
 
 minimised by `scipy.optimize.least_squares` (trust-region reflective) with the sparse Jacobian pattern given
-(each residual depends on one camera and one point), finite differences inside it. The global scale is left free
-(the gauge); the answer is reported in the scale λ_1^1 = 1 of Algorithm 1.
+(each residual depends on one camera and one point). The global scale is fixed by ‖T_2‖; the answer is reported in
+the scale λ_1^1 = 1 of Algorithm 1.
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mvrank.errors import InputError
 from mvrank.numeric.reconstruct import Features
 
 
@@ -85,11 +86,13 @@ def bundle_adjust(f: Features, motions: Sequence[tuple[np.ndarray, np.ndarray]],
                   max_evaluations: int = 100, tolerance: float = 1e-10, solver: str = "normal") -> Adjusted:
     """Adjust motions (R_i, T_i), i = 2 … m, and the points λ_1^j x_1^j (from `depths`) to the features `f`.
 
-    The first point's depth coordinate is held at its starting value (the global scale, as in Comment 1); the
-    Jacobian is analytic and sparse (each residual row: one camera's six columns, one point's three).
-    ``solver="normal"`` (default) runs `levenberg_marquardt` on the sparse normal equations; ``solver="scipy"``
-    hands the same residuals and Jacobian to `scipy.optimize.least_squares` (trust-region reflective, LSMR), which
-    reaches the same minimum (the tests compare them) about ten times slower at this size.
+    The global scale is fixed by ‖T_2‖ (held at its starting length: T_2 moves on that sphere, two tangent
+    parameters), not by one point's depth: with λ_1^1 held, the far points can run off to infinity while the
+    translations shrink towards a pure rotation, a degenerate minimum for short baselines. The answer is reported in
+    the scale λ_1^1 = 1. The Jacobian is analytic and sparse (each residual row: one camera's five or six columns,
+    one point's three). ``solver="normal"`` (default) runs `levenberg_marquardt` on the normal equations;
+    ``solver="scipy"`` hands the same residuals and Jacobian to `scipy.optimize.least_squares` (trust-region
+    reflective, LSMR), which reaches the same minimum (the tests compare them) several times slower at this size.
     """
     from scipy.optimize import least_squares
     from scipy.sparse import csr_matrix
@@ -98,17 +101,32 @@ def bundle_adjust(f: Features, motions: Sequence[tuple[np.ndarray, np.ndarray]],
     R0 = np.stack([np.asarray(R, float) for R, _ in motions])
     T0 = np.stack([np.asarray(T, float) for _, T in motions])
     X0 = f.points[0] * np.asarray(depths, float)[:, None]
-    z_fixed = X0[0, 2]
+    radius = float(np.linalg.norm(T0[0]))
+    if not radius > 0:
+        raise InputError("motions", "T_2 of the start is zero: the scale of the adjustment is fixed by ‖T_2‖")
+    t2 = T0[0] / radius
+    basis = np.linalg.svd(t2[None])[2][1:].T  # 3 × 2, orthonormal, ⊥ T_2
     pv, pj, uv, lv, lj, coef = _observations(f)
-    nc = 6 * (m - 1)
-    npar = nc + 3 * n - 1  # X^1_z is the gauge
+    # parameters: view 2 (ω, δ) = 5, views 3 … m (ω, T) = 6 each, then every point's X
+    width = np.array([5] + [6] * (m - 2))
+    offset = np.concatenate([[0], np.cumsum(width)])
+    nc = int(offset[-1])
+    npar = nc + 3 * n
 
-    def unpack(p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        cams = p[:nc].reshape(m - 1, 6)
-        R = np.concatenate([np.eye(3)[None], rodrigues(cams[:, :3]) @ R0])
-        T = np.concatenate([np.zeros((1, 3)), cams[:, 3:]])
-        X = np.insert(p[nc:], 2, z_fixed).reshape(n, 3)
-        return R, T, X, cams[:, :3]
+    def translation_2(delta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """T_2 = r u/‖u‖ with u = t̂_2 + B δ, and dT_2/dδ = r (I − ûûᵀ) B / ‖u‖."""
+        u = t2 + basis @ delta
+        nu = np.linalg.norm(u)
+        uh = u / nu
+        return radius * uh, radius * (np.eye(3) - np.outer(uh, uh)) @ basis / nu
+
+    def unpack(p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        w = np.stack([p[offset[v]:offset[v] + 3] for v in range(m - 1)])
+        T2, dT2 = translation_2(p[3:5])
+        T = np.concatenate([np.zeros((1, 3)), T2[None]] + [p[offset[v] + 3:offset[v] + 6][None]
+                                                          for v in range(1, m - 1)])
+        R = np.concatenate([np.eye(3)[None], rodrigues(w) @ R0])
+        return R, T, p[nc:].reshape(n, 3), w, dT2
 
     # every residual row: its view, its point, and d r / d Y (Y = R_v X^j + T_v) through the projection
     view = np.concatenate([np.repeat(pv, 2), lv])
@@ -116,12 +134,12 @@ def bundle_adjust(f: Features, motions: Sequence[tuple[np.ndarray, np.ndarray]],
     rows = np.arange(len(view))
 
     def project(p: np.ndarray):
-        R, T, X, w = unpack(p)
+        R, T, X, w, dT2 = unpack(p)
         Y = np.einsum("rab,rb->ra", R[view], X[pnt]) + T[view]
-        return R, T, X, w, Y
+        return R, T, X, w, dT2, Y
 
     def residuals(p: np.ndarray) -> np.ndarray:
-        *_, Y = project(p)
+        Y = project(p)[-1]
         proj = Y[:, :2] / Y[:, 2:3]
         npnt = 2 * len(pv)
         rp = (proj[:npnt:2] - uv).ravel() if npnt else np.zeros(0)
@@ -129,16 +147,13 @@ def bundle_adjust(f: Features, motions: Sequence[tuple[np.ndarray, np.ndarray]],
         rl = coef[:, 0] * hp[:, 0] + coef[:, 1] * hp[:, 1] + coef[:, 2]
         return np.concatenate([rp, rl])
 
-    # column pattern of every row: camera (view − 1) · 6 + 0 … 5 for views ≥ 2, then the point's columns
-    cam_cols = (np.maximum(view, 1) - 1)[:, None] * 6 + np.arange(6)
-    pcols = nc + 3 * pnt[:, None] + np.arange(3)
-    pcols = np.where(pcols > nc + 2, pcols - 1, pcols)  # after removing X^1_z
-    keep_p = ~((pnt[:, None] == 0) & (np.arange(3) == 2))
+    # the column pattern: view 2's five columns, another view's six, then the point's three
+    second, other = view == 1, view >= 2
     coord = np.concatenate([np.tile([0, 1], len(pv)), np.full(len(lv), -1)])
-
-    cam = view >= 1
-    r_index = np.concatenate([np.repeat(rows[cam], 6), np.repeat(rows, 3).reshape(-1, 3)[keep_p]])
-    c_index = np.concatenate([cam_cols[cam].ravel(), pcols[keep_p]])
+    r_index = np.concatenate([np.repeat(rows[second], 5), np.repeat(rows[other], 6), np.repeat(rows, 3)])
+    c_index = np.concatenate([np.tile(np.arange(5), int(second.sum())),
+                              (offset[view[other] - 1][:, None] + np.arange(6)).ravel(),
+                              (nc + 3 * pnt[:, None] + np.arange(3)).ravel()])
     # the CSR layout is the same at every evaluation: find once where each entry goes
     layout = csr_matrix((np.arange(1, len(r_index) + 1, dtype=float), (r_index, c_index)), shape=(len(view), npar))
     order = layout.data.astype(np.int64) - 1
@@ -148,7 +163,7 @@ def bundle_adjust(f: Features, motions: Sequence[tuple[np.ndarray, np.ndarray]],
 
     def jacobian_values(p: np.ndarray) -> np.ndarray:
         """The nonzero entries of the Jacobian, in the order of (r_index, c_index)."""
-        R, T, _, w, Y = project(p)
+        R, T, _, w, dT2, Y = project(p)
         iz = 1.0 / Y[:, 2]
         d = np.empty((len(view), 3))  # d r / d Y
         d[pt] = 0.0
@@ -161,7 +176,8 @@ def bundle_adjust(f: Features, motions: Sequence[tuple[np.ndarray, np.ndarray]],
         # rotation: Y = exp(ω̂)R0 X + T, d/dω = −dᵀ(exp(ω̂) R0 X)^ J_l(ω) = (RX × d)ᵀ J_l(ω)
         Jl = _left_jacobian(np.concatenate([np.zeros((1, 3)), w]))[view]
         dw = np.einsum("rb,rbc->rc", np.cross(Y - T[view], d), Jl)
-        return np.concatenate([np.concatenate([dw, d], axis=1)[cam].ravel(), dX[keep_p]])
+        return np.concatenate([np.concatenate([dw[second], d[second] @ dT2], axis=1).ravel(),
+                               np.concatenate([dw[other], d[other]], axis=1).ravel(), dX.ravel()])
 
     def jacobian(p: np.ndarray) -> csr_matrix:
         J = layout.copy()
@@ -173,7 +189,8 @@ def bundle_adjust(f: Features, motions: Sequence[tuple[np.ndarray, np.ndarray]],
         J[r_index, c_index] = jacobian_values(p)
         return J
 
-    p0 = np.concatenate([np.concatenate([np.zeros((m - 1, 3)), T0], axis=1).ravel(), np.delete(X0.ravel(), 2)])
+    cams = [np.zeros(5)] + [np.concatenate([np.zeros(3), T0[v]]) for v in range(1, m - 1)]
+    p0 = np.concatenate(cams + [X0.ravel()])
     if solver == "scipy":
         res = least_squares(residuals, p0, jac=jacobian, method="trf", x_scale="jac", ftol=tolerance,
                             xtol=tolerance, gtol=tolerance, max_nfev=max_evaluations, tr_solver="lsmr")
@@ -183,9 +200,11 @@ def bundle_adjust(f: Features, motions: Sequence[tuple[np.ndarray, np.ndarray]],
                                                              tolerance)
     else:
         raise ValueError(f"solver must be 'normal' or 'scipy', got {solver!r}")
-    R, T, X, _ = unpack(x)
+    R, T, X, _, _ = unpack(x)
     lam = X[:, 2] / f.points[0, :, 2]
     k = lam[0]
+    if not (np.isfinite(k) and k != 0):
+        raise InputError("points", f"the adjusted depth of the first point is {k:.3g}: λ_1^1 = 1 cannot be imposed")
     rms = float(np.sqrt(np.mean(fun**2))) if fun.size else 0.0
     return Adjusted(list(R[1:]), [t / k for t in T[1:]], lam / k, X / k, rms, evaluations, converged)
 

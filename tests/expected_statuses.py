@@ -80,7 +80,7 @@ EXPECTED = {
     "algorithm-1/kernel": "proved",
     "algorithm-1/p-rank": "holds-generically",
     "algorithm-1/recovery": "verified",
-    # measured (8 trials per noise level with --quick; mvrank.proofs.section_7)
+    # measured (6 trials per noise level with --quick; mvrank.proofs.section_7)
     "section-7/mixed-improves": "not-reproduced",
     "section-7/converges": "not-reproduced",
 }

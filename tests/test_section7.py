@@ -213,7 +213,7 @@ def test_converges_needs_the_stopping_rule_and_a_better_estimate(monkeypatch, co
 
     # the iterative variants beat the eight-point start (factor 1.5 for the others, 0.5 for "mixed")
     monkeypatch.setattr(section_7, "measured", lambda trials, seed: _records("mixed", "points", converged=converged))
-    ok, detail, data = section_7.converges_measure(Size(quick=True))
+    ok, _detail, data = section_7.converges_measure(Size(quick=True))
     assert ok is holds
     assert data["converged"] == {"points": float(converged), "mixed": float(converged)}
 
