@@ -260,13 +260,11 @@ class Factorization:
             one_hot = np.zeros((n, len(x)))
             one_hot[self.point[q, :len(x)], np.arange(len(x))] = 1.0
             per_point[q] = (one_hot @ np.einsum("ra,rb->rab", ab, ab).reshape(len(x), 144)).reshape(n, 12, 12)
-        quadratic, linear, constant = (np.zeros_like(per_point) for _ in range(3))
-        quadratic[:, :, :9, :9] = per_point[:, :, :9, :9]
-        linear[:, :, :9, 9:], linear[:, :, 9:, :9] = per_point[:, :, :9, 9:], per_point[:, :, 9:, :9]
-        constant[:, :, 9:, 9:] = per_point[:, :, 9:, 9:]
-        # G_q = K_q [λ²; λ; 1]: the Gram matrix of P_i is linear in (λ_j², λ_j, 1)
-        gram = np.concatenate([quadratic, linear, constant], axis=1).reshape(Q, 3 * n, 144)
-        self.gram = np.ascontiguousarray(gram.transpose(0, 2, 1))
+        # G_q = Σ_j λ_j² A_jᵀA_j + λ_j (A_jᵀB_j + B_jᵀA_j) + Σ_j B_jᵀB_j: the Gram matrix of P_i is linear in
+        # (λ_j², λ_j, 1); kept as the 9 × 9 block per λ_j², the 9 × 3 block per λ_j, and the 3 × 3 constant
+        self.quadratic = np.ascontiguousarray(per_point[:, :, :9, :9].reshape(Q, n, 81).transpose(0, 2, 1))
+        self.linear = np.ascontiguousarray(per_point[:, :, :9, 9:].reshape(Q, n, 27).transpose(0, 2, 1))
+        self.constant = per_point[:, :, 9:, 9:].sum(axis=1)
         self.errors: dict[int, InputError] = {}
 
     def _fail(self, p: int, error: InputError) -> None:
@@ -290,8 +288,14 @@ class Factorization:
     def motions(self, depths: np.ndarray, problems: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Steps 2–3 for `problems` (indices), from their depths (len(problems) × n)."""
         q = self.rows_of(problems)
-        u = np.concatenate([depths * depths, depths, np.ones_like(depths)], axis=1)
-        G = (self.gram[q] @ np.repeat(u, self.m - 1, axis=0)[:, :, None]).reshape(-1, 12, 12)
+        lam = np.repeat(depths, self.m - 1, axis=0)
+        G = np.zeros((len(q), 12, 12))
+        G[:, :9, :9] = (self.quadratic[q] @ (lam * lam)[:, :, None]).reshape(-1, 9, 9) if len(q) < self.P * (
+            self.m - 1) else (self.quadratic @ (lam * lam)[:, :, None]).reshape(-1, 9, 9)
+        ab = (self.linear[q] if len(q) < self.P * (self.m - 1) else self.linear) @ lam[:, :, None]
+        G[:, :9, 9:] = ab.reshape(-1, 9, 3)
+        G[:, 9:, :9] = G[:, :9, 9:].transpose(0, 2, 1)
+        G[:, 9:, 9:] = self.constant[q]
         w, V = np.linalg.eigh(G)
         weak = w[:, 1] <= RANK_TOL**2 * w[:, -1]  # σ_11 ≤ RANK_TOL σ_1, on the squares
         if weak.any():

@@ -276,8 +276,11 @@ def trials(seed: int, pairs: Sequence[tuple[int, int]], levels: Sequence[float] 
 
 
 def _chunk(job: tuple[int, Sequence[tuple[int, int]], Sequence[float], float, Sequence[str]]) -> list[dict[str, Any]]:
+    from threadpoolctl import threadpool_limits
+
     seed, pairs, levels, line_deg, methods = job
-    return trials(seed, pairs, levels, line_deg, methods)
+    with threadpool_limits(1):  # small matrices: BLAS threads only contend (several times slower with 2 workers)
+        return trials(seed, pairs, levels, line_deg, methods)
 
 
 def run(trials: int, seed: int = 0, workers: int = 1, levels: Sequence[float] = LEVELS_PX,
