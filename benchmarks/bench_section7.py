@@ -28,16 +28,19 @@ def timed(args: list[str]) -> float:
 
 def per_method(trials: int = 25) -> dict[str, float]:
     """Seconds per trial of each method alone, levels 1 … 5 px, in this process."""
+    from threadpoolctl import threadpool_limits
+
     from mvrank.numeric import section7 as s7
 
     scene = s7.paper_scene()
     s7.trials(0, [(1, 0)], scene=scene)  # imports and caches out of the timing
     pairs = [(lv, t) for lv in range(1, len(s7.LEVELS_PX)) for t in range(trials)]
     out = {}
-    for name in s7.METHODS:
-        start = time.perf_counter()
-        s7.trials(0, pairs, methods=(name,), scene=scene)
-        out[name] = (time.perf_counter() - start) / len(pairs)
+    with threadpool_limits(1):  # as the command's workers run
+        for name in s7.METHODS:
+            start = time.perf_counter()
+            s7.trials(0, pairs, methods=(name,), scene=scene)
+            out[name] = (time.perf_counter() - start) / len(pairs)
     return out
 
 

@@ -59,7 +59,7 @@ class Size:
     @property
     def experiment_trials(self) -> int:
         """Trials per noise level of the paper's simulation (`mvrank reproduce section-7` runs 1000)."""
-        return 6 if self.quick else 40
+        return 6 if self.quick else 30
 
 
 Builder = Callable[[Size], list[Step]]

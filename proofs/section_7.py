@@ -122,7 +122,8 @@ def mixed_improves_measure(size: Size) -> tuple[bool, str, dict[str, Any]]:
               f"in {len(significant)}; median ratio mixed/points {min(ratios):.2f} … {max(ratios):.2f} (worst: "
               f"{worst['estimate']} at {s7.LEVELS_PX[worst['level']]:g} px, {worst['ratio']:.2f}); bundle "
               f"adjustment below mixed in {len(bundle_lower)} of {len(bundle)}")
-    summary = f"experiment {size.experiment_trials}×{len(s7.LEVELS_PX)}: {len(significant)}/{len(rows)} better"
+    summary = (f"experiment {size.experiment_trials}×{len(s7.LEVELS_PX)}: mixed lower in {len(lower)}/{len(rows)}, "
+               f"significantly in {len(significant)}")
     return holds, detail, {"summary": summary, "mixed_vs_points": rows, "bundle_vs_mixed": bundle,
                            "trials": size.experiment_trials, "seed": size.seed}
 
