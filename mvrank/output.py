@@ -11,17 +11,17 @@ from typing import TextIO
 
 
 @contextlib.contextmanager
-def atomic_writer(path: str | os.PathLike[str]) -> Iterator[TextIO]:
-    """A text file to write `path` through: a temporary file in the same folder, renamed into place when the
-    block ends without an exception (and removed when it does not), so `path` is either the old file or the
-    whole new one. The file gets the usual permissions (0666 less the umask), not the 0600 of a temporary file.
-    """
+def atomic_path(path: str | os.PathLike[str], suffix: str = "") -> Iterator[Path]:
+    """A temporary file name beside `path` (ending in `suffix`), for writers that want a name rather than a stream
+    (matplotlib's ``savefig``): renamed onto `path` when the block ends without an exception, removed when it does
+    not, so `path` is either the old file or the whole new one. The file gets the usual permissions (0666 less the
+    umask), not the 0600 of a temporary file."""
     target = Path(path)
     folder = target.parent if str(target.parent) else Path(".")
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{target.name}.")
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{target.name}.", suffix=suffix)
+    os.close(fd)
     try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            yield fh
+        yield Path(tmp)
         mask = os.umask(0)
         os.umask(mask)
         os.chmod(tmp, 0o666 & ~mask)
@@ -29,6 +29,13 @@ def atomic_writer(path: str | os.PathLike[str]) -> Iterator[TextIO]:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+@contextlib.contextmanager
+def atomic_writer(path: str | os.PathLike[str]) -> Iterator[TextIO]:
+    """A text file to write `path` through (`atomic_path`): `path` is either the old file or the whole new one."""
+    with atomic_path(path) as tmp, open(tmp, "w", encoding="utf-8") as fh:
+        yield fh
 
 
 def write_atomically(path: str | os.PathLike[str], text: str) -> None:

@@ -197,7 +197,7 @@ def errors(scene: Scene, motions: Sequence[tuple[np.ndarray, np.ndarray]], depth
 # --- one trial --------------------------------------------------------------------------------------------------
 
 
-#: Algorithm 1's stopping rule (step 5) and cap, and the bundle adjustment's tolerance, in the experiment
+#: in the experiment: Algorithm 1's stopping rule ε (step 5) and round cap; the bundle adjustment's tolerance and cap
 EPSILON, MAX_ITERATIONS, BUNDLE_TOLERANCE, BUNDLE_EVALUATIONS = 1e-6, 200, 1e-6, 30
 
 

@@ -35,23 +35,11 @@ def _figure(width: float, height: float) -> Any:
 
 
 def save_png(fig: Any, path: str | Path) -> None:
-    """Write `fig` to `path` atomically (a temporary file beside it, renamed), without a timestamp."""
-    import os
-    import tempfile
+    """Write `fig` to `path` atomically (`mvrank.output.atomic_path`), without a timestamp."""
+    from mvrank.output import atomic_path
 
-    target = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=target.parent if str(target.parent) else ".", prefix=f".{target.name}.",
-                               suffix=".png")
-    os.close(fd)
-    try:
+    with atomic_path(path, suffix=".png") as tmp:
         fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(tmp, 0o666 & ~mask)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def views_figure(seed: int = 0, point_px: float = 5.0, line_deg_at_5px: float = s7.LINE_DEG_AT_5PX) -> Any:
