@@ -24,8 +24,8 @@ from mvrank.symbolic.singular import find_singular
 EXPECTED = expected()
 
 DESIGN_IDS = ["lemma-1", "lemma-2", "lemma-3", "lemma-4", *(f"corollary-{i}" for i in range(1, 8)), "theorem-1",
-              "comment-1", "comment-2", "comment-3", "remark-1", "remark-2", "section-5.1", "section-5.2", "algorithm-1",
-              "section-7"]
+              "comment-1", "comment-2", "comment-3", "remark-1", "remark-2", "section-5.1", "section-5.2",
+              "algorithm-1", "section-7"]
 CERTIFIED = ("proved", "holds-generically", "holds-set-theoretically", "holds-after-saturation")
 
 
