@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from mvrank.errors import InputError
+from mvrank.numeric.eightpoint import hat
 from mvrank.numeric.reconstruct import Features
 
 
@@ -45,9 +46,7 @@ class Adjusted:
 def rodrigues(w: np.ndarray) -> np.ndarray:
     """exp(ŵ) for a stack of rotation vectors (k × 3) → (k × 3 × 3)."""
     theta = np.linalg.norm(w, axis=-1)[..., None, None]
-    K = np.zeros(w.shape[:-1] + (3, 3))
-    K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -w[..., 2], w[..., 1], -w[..., 0]
-    K[..., 1, 0], K[..., 2, 0], K[..., 2, 1] = w[..., 2], -w[..., 1], w[..., 0]
+    K = hat(w)
     small = theta < 1e-8
     t = np.where(small, 1.0, theta)
     a = np.where(small, 1.0 - theta**2 / 6.0, np.sin(t) / t)
@@ -72,9 +71,7 @@ def _observations(f: Features) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.n
 def _left_jacobian(w: np.ndarray) -> np.ndarray:
     """J_l(ω) with d/dω exp(ω̂)v = −(exp(ω̂)v)^ J_l(ω), for a stack of ω (k × 3)."""
     theta = np.linalg.norm(w, axis=-1)[..., None, None]
-    K = rodrigues(np.zeros_like(w)) * 0
-    K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -w[..., 2], w[..., 1], -w[..., 0]
-    K[..., 1, 0], K[..., 2, 0], K[..., 2, 1] = w[..., 2], -w[..., 1], w[..., 0]
+    K = hat(w)
     small = theta < 1e-6
     t = np.where(small, 1.0, theta)
     a = np.where(small, 0.5 - theta**2 / 24.0, (1.0 - np.cos(t)) / t**2)
@@ -256,11 +253,3 @@ def levenberg_marquardt(fun, jac, x0: np.ndarray, max_evaluations: int, toleranc
         else:
             mu, nu = mu * nu, nu * 2
     return x, r, evaluations, False
-
-
-def hat_rows(v: np.ndarray) -> np.ndarray:
-    """v̂ for every row of v (k × 3) → (k × 3 × 3)."""
-    K = np.zeros(v.shape[:-1] + (3, 3))
-    K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -v[..., 2], v[..., 1], -v[..., 0]
-    K[..., 1, 0], K[..., 2, 0], K[..., 2, 1] = v[..., 2], -v[..., 1], v[..., 0]
-    return K
