@@ -290,10 +290,11 @@ class Factorization:
         q = self.rows_of(problems)
         lam = np.repeat(depths, self.m - 1, axis=0)
         G = np.zeros((len(q), 12, 12))
-        G[:, :9, :9] = (self.quadratic[q] @ (lam * lam)[:, :, None]).reshape(-1, 9, 9) if len(q) < self.P * (
-            self.m - 1) else (self.quadratic @ (lam * lam)[:, :, None]).reshape(-1, 9, 9)
-        ab = (self.linear[q] if len(q) < self.P * (self.m - 1) else self.linear) @ lam[:, :, None]
-        G[:, :9, 9:] = ab.reshape(-1, 9, 3)
+        everyone = len(q) == len(self.owner)  # then no fancy-indexed copy of the (large) Gram blocks
+        quadratic = self.quadratic if everyone else self.quadratic[q]
+        linear = self.linear if everyone else self.linear[q]
+        G[:, :9, :9] = (quadratic @ (lam * lam)[:, :, None]).reshape(-1, 9, 9)
+        G[:, :9, 9:] = (linear @ lam[:, :, None]).reshape(-1, 9, 3)
         G[:, 9:, :9] = G[:, :9, 9:].transpose(0, 2, 1)
         G[:, 9:, 9:] = self.constant[q]
         w, V = np.linalg.eigh(G)
