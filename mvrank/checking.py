@@ -12,6 +12,10 @@ one rendered piece of output. The inputs are
 `sources` lists them lazily (a JSON Lines file is read a line at a time); `check_source` checks one and returns
 an `Outcome` (the rendered report, or the one-line error); `run` yields the outcomes in input order, checked
 in this process or by W worker processes, so the output is the same for every W.
+
+``mvrank check --json`` prints JSON Lines whatever the number of inputs: one object per scene, in input order,
+each tagged ``"format": "mvrank-check/1"`` (`FORMAT`) and described by the JSON Schema ``check.schema.json``
+shipped beside this module (``mvrank.schemas.validator("mvrank", "check.schema.json")``).
 """
 
 from __future__ import annotations
@@ -34,7 +38,9 @@ from mvrank.scene import MAX_FILE_BYTES, Scene, load_scene, parse_scene
 if TYPE_CHECKING:
     from mvrank.numeric.measured import NoiseModel
 
-Form = Literal["json", "jsonl", "table"]
+Form = Literal["jsonl", "table"]
+FORMAT = "mvrank-check/1"  # the tag of every report of `mvrank check --json` (schema: check.schema.json)
+SCHEMA = "check.schema.json"
 JSON_LINES = ".jsonl"
 CHUNK = 32  # sources per task handed to a worker: large enough to amortise the hand-over, small enough to stream
 AHEAD = 4  # tasks in flight per worker
@@ -209,15 +215,15 @@ def check_source(src: Source, opts: Options) -> Outcome:
         return Outcome(None, f"{label}: {exc}", None)
     except MvrankError as exc:  # e.g. float64 overflow in M: bad data, reported like bad input
         return Outcome(None, f"{label}: scene: {exc}", None)
-    head: dict[str, Any] = {"file": src.path} if src.line is None else {"file": src.path, "line": src.line}
+    head: dict[str, Any] = {"format": FORMAT, "file": src.path}
+    if src.line is not None:
+        head["line"] = src.line
     report = {**head, **report}
     return Outcome(render(report, label, opts), None, report.get("as_expected"))
 
 
 def render(report: dict[str, Any], label: str, opts: Options) -> str:
-    """The report as printed: an indented JSON object, one JSON line, or one row of the table."""
-    if opts.form == "json":
-        return json.dumps(report, indent=2, ensure_ascii=False)
+    """The report as printed: one JSON line (``--json``), or one row of the table."""
     if opts.form == "jsonl":
         return json.dumps(report, ensure_ascii=False)
     return _row([
@@ -292,5 +298,5 @@ def _context() -> Any:
     return multiprocessing.get_context("spawn")
 
 
-__all__ = ["Options", "Outcome", "Source", "check_scene", "check_source", "label_width", "render", "run",
+__all__ = ["FORMAT", "SCHEMA", "Options", "Outcome", "Source", "check_scene", "check_source", "label_width", "render", "run",
            "scene_files", "sources", "table_head"]

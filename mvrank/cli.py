@@ -14,6 +14,13 @@ with Singular (`mvrank.symbolic.questions`).
 the evidence (`mvrank.checking`). Bad input prints one line ``FILE: FIELD: what was wrong`` (``FILE:LINE: …``
 in a JSON Lines file) on standard error; every good scene is still checked. Exit status: 0 when every scene was
 checked and met its ``expect`` block, 1 when some verdict differed from it, 2 when some input was bad.
+
+Every JSON output carries a ``format`` tag and has a JSON Schema shipped in the package (`mvrank.schemas`):
+``check --json`` (JSON Lines, ``mvrank-check/1``), ``tracks --json FILE`` (JSON Lines, ``mvrank-tracks/1``),
+``sweep`` (``mvrank-sweep/1``), ``reproduce section-7`` (``mvrank-section-7/1``), ``ideals --json``
+(``mvrank-ideals/1``), ``verify --json`` (``mvrank-verify/1``) and ``derive --format json``
+(``mvrank-polynomials/1``). Progress bars are drawn only when standard error is a terminal
+(`mvrank.output.progress_bar`).
 """
 
 from __future__ import annotations
@@ -40,8 +47,7 @@ def _cmd_check(args: argparse.Namespace) -> int:
         print("mvrank check: --workers must be at least 1", file=sys.stderr)
         return 2
     files = checking.scene_files(args.scenes)
-    one = len(files) == 1 and files[0].error is None and not files[0].path.endswith(checking.JSON_LINES)
-    form: checking.Form = ("json" if one else "jsonl") if args.json else "table"
+    form: checking.Form = "jsonl" if args.json else "table"  # one shape whatever the number of inputs
     noise = None
     if args.noise_px is not None or args.alpha is not None or args.detect_px is not None:
         from mvrank.numeric.measured import NoiseModel
@@ -137,6 +143,8 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     obj = verify.to_json(results, args.quick, args.seed, only)
     if args.json:
         sys.stdout.write(verify.render_json(obj))
+        if verify.without_singular(results):  # the table carries this line; a JSON reader is told on stderr
+            print(f"mvrank verify: {verify.singular_note(verify.without_singular(results))}", file=sys.stderr)
     else:
         print(verify.table(results))
     if args.report:
@@ -237,8 +245,8 @@ def parser() -> argparse.ArgumentParser:
                    help="scene files (mvrank-scene/1), JSON Lines files (*.jsonl, one scene per line) or "
                         "directories (every *.json and *.jsonl below them, sorted)")
     c.add_argument("--json", action="store_true",
-                   help="JSON reports: one indented object for a single scene file, otherwise JSON Lines (one "
-                        "object per scene, in input order)")
+                   help="JSON Lines reports, whatever the number of inputs: one object per scene, in input order, "
+                        "each tagged \"format\": \"mvrank-check/1\" (JSON Schema: mvrank/check.schema.json)")
     prec = c.add_mutually_exclusive_group()
     prec.add_argument("--dps", type=_positive, metavar="N",
                       help="decide exact scenes with certified ball arithmetic (python-flint arb) at N digits "

@@ -288,8 +288,13 @@ def summary(r: ClaimResult) -> str:
             parts.append("counterexample" if s.refutes else "witness")
         elif s.kind == "experiment":
             parts.append(str(s.data.get("summary", "experiment")))
+        elif s.kind == "ideal" and (s.data or {}).get("not_computed"):
+            continue  # counted below
         else:
             parts.append(s.kind)
+    lost = sum(s.kind == "ideal" and bool((s.data or {}).get("not_computed")) for s in r.steps)
+    if lost:
+        parts.append(f"{lost} ideal{'s' if lost > 1 else ''} not computed: Singular not found")
     if r.status in ("open", "error") and not parts:
         parts.append(r.reason)
     counted = {p: parts.count(p) for p in parts}  # "witness; witness; witness" → "3 witnesses"
@@ -332,7 +337,25 @@ def table(results: list[ClaimResult], width: int = 44) -> str:
         counts[r.status] = counts.get(r.status, 0) + 1
     lines.append("")
     lines.append(f"{len(results)} claims: " + ", ".join(f"{n} {s}" for s, n in counts.items()))
+    missing = without_singular(results)
+    if missing:
+        lines.append(singular_note(missing))
     return "\n".join(lines)
+
+
+def without_singular(results: list[ClaimResult]) -> list[str]:
+    """The claims left open because their ideal steps could not run: Singular was not found."""
+    return [r.claim.id for r in results if r.status == "open"
+            and any(s.kind == "ideal" and (s.data or {}).get("not_computed") for s in r.steps)]
+
+
+def singular_note(claims: list[str]) -> str:
+    """The summary line of a run without Singular: which claims stay open because of it, and how to install it."""
+    from mvrank.symbolic.singular import find_singular
+
+    _, why = find_singular()
+    return (f"{len(claims)} claim(s) open only because Singular was not found ({', '.join(claims)}). {why}; "
+            "then run mvrank verify again.")
 
 
 def _clip(text: str, n: int) -> str:

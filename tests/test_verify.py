@@ -233,7 +233,7 @@ def test_certificates_recheck_in_macaulay2(exported):
     assert not bad
 
 
-@pytest.mark.skipif(shutil.which("Singular") is None, reason="Singular is not installed")
+@pytest.mark.skipif(find_singular()[0] is None, reason=f"Singular not found: {find_singular()[1]}")
 def test_certificates_recheck_in_singular(exported):
     bad = []
     for path in (p for p in exported if p.endswith(".sing")):
@@ -243,7 +243,7 @@ def test_certificates_recheck_in_singular(exported):
     assert not bad
 
 
-@pytest.mark.skipif(shutil.which("M2") is None or shutil.which("Singular") is None,
+@pytest.mark.skipif(shutil.which("M2") is None or find_singular()[0] is None,
                     reason="Macaulay2 and Singular are both needed")
 def test_a_tampered_certificate_fails_in_both_systems(tmp_path):
     _, claim = registry.claim("lemma-1/rank-identity")

@@ -5,6 +5,52 @@ single function whose ``__name__`` is a task). `mvrank validate` calls each task
 family and judges the answer; a task the target lacks is *not applicable*, with the reason the target gives in
 ``NOT_APPLICABLE`` (a dict task → reason), if any.
 
+What a target may declare, as attributes of the module / object (keys of a dict, attributes of a function):
+
+- ``NOT_APPLICABLE``: ``{task: reason}`` for the tasks it does not offer (keys must be task names);
+- ``MVRANK_EXACT = True``: give me the exact inputs (see below);
+- ``CAPABILITIES``: which kinds of solver it has, ``{"minimal": bool, "nonlinear": bool}`` (`CAPABILITIES`
+  below); a key left out, or no ``CAPABILITIES`` at all, means True: the target claims that solver;
+- ``version``: a string, or a function returning one (shown in the report).
+
+Each vector's ``result`` (Wycheproof's) says what a target must do with it:
+
+- ``valid``: the input has one answer (a finite set, for the minimal problems). The target must answer, and the
+  answer must be within the tolerance of the expected one (a list passes when one member does; the four
+  decompositions of E must all be there; a yes/no task must say yes). Declining fails, except as declared in
+  ``CAPABILITIES``.
+- ``invalid``: the input has no answer (too few points, a mismatched track or triple). The target must decline
+  (return ``None`` or ``[]``, raise) or, for a yes/no task, say no; a trifocal tensor must *not* satisfy the
+  mismatched incidence. Any other answer fails. (The yes/no tasks and ``trifocal`` always need an answer:
+  declining them passes only on ``acceptable`` vectors.)
+- ``acceptable``: the answer is not unique or not defined (pure rotation, coplanar or collinear points, a point on
+  the baseline). Declining passes; an answer passes when it meets the vector's own checks (every correspondence
+  fitted, an invertible H, 2EEᵀE − tr(EEᵀ)E = 0 and det E = 0, a reprojecting X).
+
+Declining, `NotApplicable` and ``CAPABILITIES`` are three different statements, reported apart:
+
+- *declining* — returning ``None`` or an empty list, or raising any exception (the judge records its text) —
+  says "this input has no answer": right on ``invalid`` and ``acceptable`` vectors, a failure on ``valid`` ones;
+- raising `NotApplicable` (``from mvrank.reference.protocol import NotApplicable``) says "this input is outside
+  what my implementation takes" (e.g. a two-view triangulator given three views): the vector counts as *not
+  applicable*, with the exception's text as the reason, never as passed or failed;
+- ``CAPABILITIES = {"minimal": False}`` says "I have no minimal solvers": a decline of a ``valid`` vector flagged
+  ``minimal-sample`` (5 points for E, 7 for F, 4 for H, 3 for a pose) is then counted *declined as declared*,
+  which is not a failure; ``{"nonlinear": False}`` does the same for ``nonlinear-sample`` (6 or 7 points for E,
+  which only E's cubic constraints fix). A linear 8-point / DLT implementation declares both. A target that
+  declines such a vector without declaring it, or while declaring the solver (``True``), fails; so does any
+  wrong answer, declared or not. Values must be ``True`` or ``False``; another key or value is an error of the
+  target (exit status 2).
+
+A complete target, as a file (``mvrank validate --callable ./mygeom.py``, or ``--callable mygeom`` in its folder)::
+
+    CAPABILITIES = {"minimal": False, "nonlinear": False}  # a linear algorithm: no 5-point or 6-point solver
+
+    def essential(x1, x2):  # N×2 normalised points → a list of 3×3 E with x₂ᵀEx₁ = 0
+        if len(x1) < 8:
+            return []  # declines: declared above, so the minimal and nonlinear samples do not fail
+        ...
+
 Conventions (the library adapters in `mvrank.reference.targets` map their library's conventions to these):
 
 - Arrays are NumPy float64 (the *float* rendering of the exact inputs). A target whose attribute
@@ -16,8 +62,6 @@ Conventions (the library adapters in `mvrank.reference.targets` map their librar
 - In two views, view 2 is reached from view 1 by X₂ = R X₁ + t; the essential matrix is E = t̂R (eq. 18), and
   x₂ᵀ E x₁ = 0 with x = [x, y, 1]. Matrices are answers up to a nonzero scale (and sign) unless said otherwise;
   translations up to a positive scale.
-- A target declines (no unique answer, degenerate input) by returning ``None`` or an empty list, or by raising
-  any exception; the judge records the exception's text.
 
 Tasks (family → task(signature) → answer):
 
@@ -96,5 +140,13 @@ def tasks_of(family: str) -> list[Task]:
     return [t for t in TASKS.values() if t.family == family]
 
 
+# what a target can declare it lacks: capability → (the vector flag it covers, what the solver is)
+CAPABILITIES: dict[str, tuple[str, str]] = {
+    "minimal": ("minimal-sample", "minimal solvers (5-point E, 7-point F, 4-point H, P3P)"),
+    "nonlinear": ("nonlinear-sample", "nonlinear solvers (E from 6 or 7 points, fixed only by its cubic constraints)"),
+}
+
+
 class NotApplicable(Exception):
-    """Raised by a target for an input its library cannot take (e.g. a two-view triangulator given 3 views)."""
+    """Raised by a target for an input its implementation cannot take (e.g. a two-view triangulator given 3
+    views): the vector counts as not applicable, with the exception's text as the reason (never as failed)."""
