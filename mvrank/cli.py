@@ -33,7 +33,7 @@ from collections.abc import Iterable, Iterator, Sequence
 from typing import Any, TextIO
 
 from mvrank import __version__, checking
-from mvrank.output import atomic_writer, write_atomically
+from mvrank.output import atomic_writer, progress_bar, show_progress, write_atomically
 
 PROGRESS_DELAY = 1.0  # seconds before `mvrank check` draws its progress bar: short runs show none
 
@@ -99,13 +99,10 @@ def _progress(items: Iterable[Any], total: int | None) -> Iterator[tuple[Iterabl
     def plain(text: str, file: TextIO) -> None:
         print(text, file=file)
 
-    if not sys.stderr.isatty():
+    if not show_progress():
         yield items, plain
         return
-    from tqdm import tqdm
-
-    with tqdm(items, total=total, desc="check", unit="scene", delay=PROGRESS_DELAY, leave=False,
-              file=sys.stderr) as bar:
+    with progress_bar(items, total=total, desc="check", unit="scene", delay=PROGRESS_DELAY) as bar:
         def emit(text: str, file: TextIO) -> None:
             if file.isatty() or file is sys.stderr:
                 bar.write(text, file=file)
@@ -133,11 +130,7 @@ def _cmd_verify(args: argparse.Namespace) -> int:
           file=sys.stderr)
 
     def progress(items, total):
-        if not sys.stderr.isatty():
-            return items
-        from tqdm import tqdm
-
-        return tqdm(items, total=total, desc="verify", unit="claim", leave=False, file=sys.stderr)
+        return progress_bar(items, total=total, desc="verify", unit="claim")
 
     results = verify.run(only, args.quick, args.seed, args.workers, progress)
     obj = verify.to_json(results, args.quick, args.seed, only)
@@ -184,12 +177,7 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
           file=sys.stderr)
 
     def progress(items):
-        try:
-            from tqdm import tqdm
-        except ImportError:  # pragma: no cover - tqdm is a dependency
-            return items
-        return tqdm(items, total=-(-args.scenes // sweep.CHUNK), desc=f"sweep {args.claim}", unit="chunk",
-                    file=sys.stderr)
+        return progress_bar(items, total=-(-args.scenes // sweep.CHUNK), desc=f"sweep {args.claim}", unit="chunk")
 
     try:
         result = sweep.run_sweep(args.claim, args.scenes, args.seed, args.workers, args.executor, args.dps,
@@ -197,11 +185,22 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     except ValueError as exc:
         print(f"mvrank sweep: {exc}", file=sys.stderr)
         return 2
-    out = args.out or f"sweep-{args.claim}-seed{args.seed}.json"
-    write_atomically(out, sweep.render_json(result))
+    found = f"{result['counterexamples']} counterexamples, {result['unexpected']} unexpected"
+    status = 1 if result["counterexamples"] or result["unexpected"] else 0
+    if args.out == "-":  # the JSON on standard output, the table and messages on standard error
+        sys.stdout.write(sweep.render_json(result))
+        print(sweep.table(result), file=sys.stderr)
+        print(f"mvrank sweep: {found}", file=sys.stderr)
+        return status
+    out = os.path.abspath(args.out or sweep.default_out(args.claim, args.seed))
+    try:
+        write_atomically(out, sweep.render_json(result))
+    except OSError as exc:
+        print(f"mvrank sweep: --out {out}: cannot write: {exc.strerror or exc}", file=sys.stderr)
+        return 2
     print(sweep.table(result))
-    print(f"wrote {out}: {result['counterexamples']} counterexamples, {result['unexpected']} unexpected")
-    return 1 if result["counterexamples"] or result["unexpected"] else 0
+    print(f"mvrank sweep: wrote {out}: {found}", file=sys.stderr)
+    return status
 
 
 def _cmd_plot(args: argparse.Namespace) -> int:
@@ -233,7 +232,8 @@ def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="mvrank", description="Rank conditions on the multiple-view matrix "
                                 "(Ma, Huang, Vidal, Košecká, Sastry, IJCV 2004).")
     p.add_argument("--version", action="version", version=f"mvrank {__version__}")
-    sub = p.add_subparsers(dest="command", required=True)
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND",
+                           help="the job to run; 'mvrank COMMAND --help' describes its options")
     c = sub.add_parser(
         "check", help="rank of M for scene files, against Theorem 1's bounds",
         description="Build M (eq. 50) for each scene's pattern and decide its rank against Theorem 1: exactly "
@@ -298,7 +298,10 @@ def parser() -> argparse.ArgumentParser:
     d.add_argument("--plane", action="store_true", help="append the plane row (53) to --pattern")
     d.add_argument("--cameras-from", metavar="SCENE", help="fix the cameras to an exact scene's (images stay symbolic)")
     d.add_argument("--format", default="text", choices=["text", "latex", "json", "srepr", "m2", "singular",
-                                                         "numpy", "c"])
+                                                         "numpy", "c"],
+                   help="how to write the minors (default text): text, latex, json (mvrank-polynomials/1, schema "
+                        "mvrank/symbolic/polynomials.schema.json), srepr (sympy), m2 (Macaulay2), singular, numpy "
+                        "(a generated Python module) or c (generated C, double precision)"),
     d.add_argument("--out", metavar="FILE", help="write here (atomically) instead of standard output")
     d.add_argument("--match", action="store_true", help="print the identities with the classical forms instead")
     d.add_argument("--structure", action="store_true", help="print each minor's factorisation and multidegree")
@@ -325,22 +328,37 @@ def parser() -> argparse.ArgumentParser:
 
     w = sub.add_parser("sweep", help="check a claim on many generated scenes",
                        description="Check a statement of the paper (theorem-1, lemma-1 … lemma-4, corollary-2, "
-                                   "corollary-4, corollary-7, remark-1, remark-2) on generated exact scenes.")
-    w.add_argument("claim")
-    w.add_argument("--scenes", type=int, default=1000, metavar="N")
-    w.add_argument("--seed", type=int, default=0, metavar="S")
-    w.add_argument("--workers", type=int, default=1, metavar="W")
-    w.add_argument("--executor", choices=["local", "dask"], default="local")
+                                   "corollary-4, corollary-7, remark-1, remark-2) on generated exact scenes. Writes "
+                                   "the mvrank-sweep/1 JSON (schema mvrank/numeric/sweep.schema.json) to --out and "
+                                   "prints a table of verdicts per scene kind; standard error names the file "
+                                   "written (its absolute path). Exit status 0: no counterexample and nothing "
+                                   "unexpected; 1: some; 2: bad usage.")
+    w.add_argument("claim", metavar="CLAIM",
+                   help="the statement to check: theorem-1, lemma-1 … lemma-4, corollary-2, corollary-4, "
+                        "corollary-7, remark-1 or remark-2")
+    w.add_argument("--scenes", type=int, default=1000, metavar="N",
+                   help="number of generated scenes (default 1000), cycling through the claim's scene kinds")
+    w.add_argument("--seed", type=int, default=0, metavar="S",
+                   help="seed of the sweep (default 0): scene i is generated from seed S·10⁹ + i")
+    w.add_argument("--workers", type=int, default=1, metavar="W",
+                   help="check in W processes (default 1); the JSON is the same for every W")
+    w.add_argument("--executor", choices=["local", "dask"], default="local",
+                   help="where the workers run: local processes (default) or a dask.distributed cluster "
+                        "(needs mvrank[dask])")
     wp = w.add_mutually_exclusive_group()
     wp.add_argument("--dps", type=_positive, help="decide with certified ball arithmetic at this many digits")
     wp.add_argument("--float", action="store_true", help="decide in float64 with the tolerance model")
-    w.add_argument("--out", metavar="FILE", help="JSON result (default sweep-CLAIM-seedS.json)")
+    w.add_argument("--out", metavar="FILE",
+                   help="where to write the JSON result, atomically (default ./sweep-CLAIM-seedS.json); '-' writes "
+                        "it to standard output and the table to standard error")
     w.set_defaults(run=_cmd_sweep)
 
     g = sub.add_parser("plot", help="singular values against the distance 10^-k to a degeneracy, per precision")
     g.add_argument("kind", help="a near family: near-point-on-baseline, moved-points, …")
-    g.add_argument("--out", default="near.png", metavar="FILE.png")
-    g.add_argument("--seed", type=int, default=0)
+    g.add_argument("--out", default="near.png", metavar="FILE.png",
+                   help="the PNG to write (default near.png)")
+    g.add_argument("--seed", type=int, default=0, metavar="S",
+                   help="seed of the generated scenes, one per distance 10^-k (default 0)")
     g.set_defaults(run=_cmd_plot)
     return p
 

@@ -7,14 +7,24 @@ compares the status record each display carries (`STATUS_MIME`) with ``mvrank ve
 `unregistered(ID)` shows the same record for an id of DESIGN.md that ``mvrank verify`` does not check yet.
 
 `quote(ID)` is the statement as the registry quotes it; `formula` shows LaTeX (a string or sympy objects).
+
+Files come from the package, never from the notebook's folder: `examples_dir()` is the checkout's ``examples/``
+found from where `mvrank` is installed, and `in_folder(DIR)` runs a command there (so that its output names
+``points-4view.json``, the same on every machine); a notebook copied anywhere, or opened from another folder,
+runs the same.
 """
 
 from __future__ import annotations
 
+import contextlib
 import html
+import os
+from collections.abc import Iterator
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
+from mvrank.errors import MvrankError
 from mvrank.proofs import registry
 from mvrank.proofs.claims import STATUSES
 from mvrank.proofs.verify import ClaimResult, StepRecord, run, summary
@@ -134,3 +144,31 @@ def formula(*items: Any, sep: str = r",\quad ") -> Any:
     from IPython.display import Math
 
     return Math(sep.join(i if isinstance(i, str) else sympy.latex(i) for i in items))
+
+
+#: The checkout's example scenes: ``examples/`` beside the package folder (``mvrank/``) in a checkout.
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+
+
+class ExamplesNotFound(MvrankError, FileNotFoundError):
+    """The example scenes are not where the package expects them (an install without the checkout)."""
+
+
+def examples_dir() -> Path:
+    """The folder of the example scene files (`EXAMPLES`, located from this package, not from the current
+    folder); raises `ExamplesNotFound` naming where it looked when it holds no scene file."""
+    if not any(EXAMPLES.glob("*.json")):
+        raise ExamplesNotFound(f"the example scenes are not in {EXAMPLES}: they ship with a checkout of mvrank, "
+                               f"not with an installed wheel; clone the repository and pip install -e . there")
+    return EXAMPLES
+
+
+@contextlib.contextmanager
+def in_folder(folder: str | os.PathLike[str]) -> Iterator[Path]:
+    """Make `folder` the current folder for the ``with`` block (and back after it, even on error)."""
+    before = Path.cwd()
+    os.chdir(folder)
+    try:
+        yield Path(folder)
+    finally:
+        os.chdir(before)

@@ -4,8 +4,10 @@ Executes every notebook of `mvrank.docs.ORDER` (warnings fatal, a progress bar),
 reference into static HTML, and checks every internal link and every image's alt text (`mvrank.docs`). DIR is
 replaced only when all of that passed: the site is built beside it and renamed into place, so a failed build
 leaves the previous site (or nothing) — never half a site. A folder that exists and is not an mvrank site is
-refused rather than overwritten. Exit status: 0 built; 1 a notebook, the Sphinx build or the link check failed
-(the message names the notebook and cell, the warning or the links); 2 bad usage.
+refused rather than overwritten. The pages open offline: MathJax comes from a pip package
+(`mvrank.docs.MATHJAX_DISTRIBUTION`), checked for before any notebook runs. Exit status: 0 built; 1 a notebook,
+the Sphinx build or the link check failed (the message names the notebook and cell, the warning or the links);
+2 bad usage, or the MathJax package missing (the message says what to install).
 """
 
 from __future__ import annotations
@@ -48,6 +50,10 @@ def run(args: argparse.Namespace) -> int:
     try:
         paths = docs.sources(docs.source_dir(args.source))
     except docs.NotebookError as exc:
+        return _fail(str(exc), 2)
+    try:  # before the notebooks run for minutes: the site could not typeset a formula without it
+        docs.mathjax_source()
+    except docs.SiteError as exc:
         return _fail(str(exc), 2)
 
     from tqdm import tqdm

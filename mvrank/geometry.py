@@ -10,6 +10,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -120,6 +121,36 @@ def normalize_cameras(cameras: Sequence[Camera]) -> tuple[list[Camera], Frame]:
         return list(cameras), frame
     frame = reference_frame(first)
     return [frame.camera(c) for c in cameras], frame
+
+
+def intrinsics(block: Sequence[Sequence[Scalar]]) -> tuple[float, float, float, float, float] | None:
+    """(f_x, f_y, s, c_x, c_y): the intrinsics K = [[f_x, s, c_x], [0, f_y, c_y], [0, 0, 1]] of a camera whose first
+    3×3 block is A = c·K·R (R a rotation, any scale c and sign), in the camera's image units; None when A is singular.
+
+    From A·Aᵀ ∝ K·Kᵀ: with B = A·Aᵀ/(A·Aᵀ)₃₃, c_y = B₂₃, f_y² = B₂₂ − c_y², c_x = B₁₃, s = (B₁₂ − c_x·c_y)/f_y,
+    f_x² = B₁₁ − c_x² − s². A rotation (a calibrated camera) gives K = I; a camera in pixels its focal length in
+    pixels (hundreds to thousands). In a projective frame (A = K·R·G for a non-Euclidean G) the numbers are those
+    of the frame, not of the camera.
+    """
+    rows = [[float(e) for e in row] for row in block]
+    big = max(abs(e) for row in rows for e in row)
+    if not math.isfinite(big) or big == 0:
+        return None
+    rows = [[e / big for e in row] for row in rows]
+    B = [[sum(rows[i][k] * rows[j][k] for k in range(3)) for j in range(3)] for i in range(3)]
+    if B[2][2] <= 0:
+        return None
+    B = [[e / B[2][2] for e in row] for row in B]
+    cx, cy = B[0][2], B[1][2]
+    fy2 = B[1][1] - cy * cy
+    if fy2 <= 1e-24 * max(1.0, B[1][1]):
+        return None
+    fy = math.sqrt(fy2)
+    skew = (B[0][1] - cx * cy) / fy
+    fx2 = B[0][0] - cx * cx - skew * skew
+    if fx2 <= 1e-24 * max(1.0, B[0][0]):
+        return None
+    return math.sqrt(fx2), fy, skew, cx, cy
 
 
 def _one(x: Scalar) -> Scalar:

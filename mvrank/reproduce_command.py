@@ -4,7 +4,8 @@ Section 7.1's experiment (`mvrank.numeric.section7`): four cubes seen in four vi
 noise 0 … 1°, `--trials` trials per noise level, four methods (the eight-point algorithm, Algorithm 1 on points only,
 Algorithm 1 on mixed features, bundle adjustment) from the same initialisation. Writes into DIR (created if needed,
 each file atomically): ``section-7.json`` (format ``mvrank-section-7/1``: the setup, the summary and every trial's
-errors; no timings, so the same seed gives the same bytes for any number of workers), and unless ``--no-plots`` the
+errors; no timings, so the same seed gives the same bytes for any number of workers; JSON Schema
+``section-7.schema.json`` in `mvrank.numeric`), and unless ``--no-plots`` the
 figures ``views.png`` (Fig. 13), ``motion.png`` (Fig. 14) and ``structure.png`` (Fig. 15). Prints the seed and a
 table of median errors per level and method. Exit status: 0 done, 2 bad usage.
 """
@@ -17,6 +18,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from mvrank.output import table as text_table
+
 EXPERIMENTS = ("section-7",)
 
 
@@ -26,15 +29,20 @@ def add_parser(sub: Any) -> None:
         description="Section 7.1 of the paper: four cubes, four views, point and line noise; the eight-point "
                     "algorithm, Algorithm 1 (points only and mixed features) and bundle adjustment from the same "
                     "initialisation. Writes the JSON of every trial and the figures (Figs. 13-15) into --out.")
-    r.add_argument("experiment", choices=EXPERIMENTS)
+    r.add_argument("experiment", choices=EXPERIMENTS,
+                   help="the experiment to re-run: section-7 (Section 7.1, Figs. 13-15)")
     r.add_argument("--trials", type=int, default=1000, metavar="N", help="trials per noise level (default 1000)")
-    r.add_argument("--seed", type=int, default=0, metavar="S")
+    r.add_argument("--seed", type=int, default=0, metavar="S",
+                   help="seed of the noise (default 0): trial t of level l draws from (S, l, t), whatever --workers")
     r.add_argument("--workers", type=int, default=1, metavar="W", help="processes (default 1)")
-    r.add_argument("--out", default="section-7", metavar="DIR", help="output folder (default ./section-7)")
+    r.add_argument("--out", default="section-7", metavar="DIR",
+                   help="output folder (default ./section-7): section-7.json (format mvrank-section-7/1) and the "
+                        "figures")
     r.add_argument("--line-noise", type=float, default=None, metavar="DEG",
                    help="line noise at 5 px point noise, in degrees (default 1, the text; Fig. 13's caption: 0.5)")
     r.add_argument("--no-plots", action="store_true", help="write the JSON only")
-    r.add_argument("--quiet", action="store_true", help="no progress bar")
+    r.add_argument("--quiet", action="store_true",
+                   help="no progress bar (one is drawn only when standard error is a terminal anyway)")
     r.set_defaults(run=run)
 
 
@@ -44,18 +52,19 @@ def _fail(message: str) -> int:
 
 
 def table(summary: dict[str, Any], levels: list[float], methods: list[str]) -> str:
-    """The medians per level and method (rotation and translation of motions 1–2 and 1–4, structure)."""
+    """The medians per level and method (rotation and translation of motions 1–2 and 1–4, structure); columns are
+    separated by two spaces whatever a value's length (`mvrank.output.table`)."""
     last = 4
     keys = [("rotation-1-2", "R 1-2 °"), (f"rotation-1-{last}", f"R 1-{last} °"), ("translation-1-2", "T 1-2 °"),
             (f"translation-1-{last}", f"T 1-{last} °"), ("structure", "α %")]
-    head = f"{'px':>4}  {'method':<12}" + "".join(f"{label:>10}" for _, label in keys) + f"{'failed':>8}{'unconv.':>9}"
-    lines = [head, "-" * len(head)]
+    head = ["px", "method", *(label for _, label in keys), "failed", "unconv."]
+    rows = []
     for lv, px in enumerate(levels):
         for name in methods:
             cell = summary[name][lv]
-            vals = "".join(f"{cell[k]['median']:>10.3f}" if cell.get(k) else f"{'-':>10}" for k, _ in keys)
-            lines.append(f"{px:>4g}  {name:<12}{vals}{cell['failed']:>8}{cell['unconverged']:>9}")
-    return "\n".join(lines)
+            vals = [f"{cell[k]['median']:.3f}" if cell.get(k) else "-" for k, _ in keys]
+            rows.append([f"{px:g}", name, *vals, str(cell["failed"]), str(cell["unconverged"])])
+    return text_table(head, rows, right={0, *range(2, len(head))})
 
 
 def run(args: argparse.Namespace) -> int:
@@ -69,17 +78,15 @@ def run(args: argparse.Namespace) -> int:
     if out.exists() and not out.is_dir():
         return _fail(f"--out {out}: exists and is not a folder")
 
-    from tqdm import tqdm
-
     from mvrank.numeric import section7 as s7
-    from mvrank.output import write_atomically
+    from mvrank.output import progress_bar, write_atomically
 
     line_deg = s7.LINE_DEG_AT_5PX if args.line_noise is None else args.line_noise
     levels = list(s7.LEVELS_PX)
     print(f"section 7.1: {args.trials} trials x {len(levels)} noise levels x {len(s7.METHODS)} methods, "
           f"seed {args.seed}, {args.workers} worker(s)", file=sys.stderr)
-    with tqdm(total=args.trials * len(levels), desc="trials", unit="trial", file=sys.stderr,
-              disable=args.quiet) as bar:
+    with progress_bar(total=args.trials * len(levels), desc="trials", unit="trial", quiet=args.quiet,
+                      leave=True) as bar:
         records = s7.run(args.trials, args.seed, args.workers, levels, line_deg, progress=bar.update)
     summary = s7.summary(records, levels)
     doc = {"format": s7.FORMAT, "experiment": "section-7", "seed": args.seed, "trials": args.trials,

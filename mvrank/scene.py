@@ -30,8 +30,8 @@ from typing import Any
 from mvrank import schemas
 from mvrank.errors import InputError
 from mvrank.features import Line3, project_point
-from mvrank.geometry import Camera, Frame, NormalizationError, cayley_rotation, normalize_cameras
-from mvrank.linalg import Matrix, Scalar, Vector, cross, det3, dot
+from mvrank.geometry import Camera, Frame, NormalizationError, cayley_rotation, intrinsics, normalize_cameras
+from mvrank.linalg import Matrix, Scalar, Vector, cross, det3, dot, matmul
 from mvrank.matrix import Feature, Pattern, multiple_view_matrix, pattern_of
 from mvrank.numbers import MAX_DIGITS, Inexact, NumberError, describe, parse_number, to_float
 from mvrank.schemas import Rejected
@@ -39,6 +39,9 @@ from mvrank.schemas import Rejected
 FORMAT = "mvrank-scene/1"
 MAX_FILE_BYTES = 50 * 2**20
 MAX_DEPTH = 32
+# Below this focal length (in image units) a metric camera is taken to map to calibrated or normalised coordinates,
+# not pixels (`Scene.pixel_scale_problem`): real cameras have hundreds to thousands of pixels, calibrated ones 1.
+MIN_PIXEL_FOCAL = 10.0
 
 
 @dataclass(frozen=True)
@@ -60,6 +63,51 @@ class Scene:
     pixels: list[Matrix | None] = field(default_factory=list)  # per view: image coordinates → pixels (None: identity)
     d1_name: str = ""  # the names of the pattern's features: D_1's, and each stack's (for the noise model)
     row_names: list[list[str]] = field(default_factory=list)
+    # per view, how its camera was given ("K" with intrinsics, "P", "R" for {R, T} and {cayley, T}) and its first
+    # 3×3 block as given (before the change of frame): what says whether its image coordinates are pixels
+    camera_forms: list[str] = field(default_factory=list)
+    given_blocks: list[Matrix] = field(default_factory=list)
+
+    def pixel_scale_problem(self, view: int) -> InputError | None:
+        """Why view `view`'s image coordinates cannot be read in pixels, or None when they can.
+
+        They can when the view states its map to pixels (``views[i].pixels``) or its camera carries its intrinsics
+        (``cameras[i].K``, the features then in pixels). Otherwise the camera's own intrinsics decide
+        (`mvrank.geometry.intrinsics` of its first 3×3 block), never a guess in the direction of "pixels":
+
+        - an {R, T} or {cayley, T} camera maps to calibrated coordinates (K⁻¹u) when R is a rotation (focal length
+          1): refused below a focal length of `MIN_PIXEL_FOCAL`. Cameras in pixels have hundreds or thousands;
+        - a {P} camera is read in pixels (as OpenCV's P = K[R|t] and projective reconstructions are), except when it
+          is metric-looking (no skew, square pixels) with a focal length below `MIN_PIXEL_FOCAL`: P = [R|t] with
+          calibrated or normalised points, the classic mix-up. (In a projective frame nothing in P tells its units.)
+        """
+        if self.pixels and self.pixels[view] is not None:
+            return None
+        form = self.camera_forms[view] if self.camera_forms else "P"
+        if form == "K" or not self.given_blocks:
+            return None
+        k = intrinsics(self.given_blocks[view])
+        fix = (f"give views[{view}].pixels, the map from these image coordinates to pixels (K for calibrated "
+               "coordinates; the identity confirms that they are pixels)")
+        if form == "R":
+            if k is not None and min(k[0], k[1]) >= MIN_PIXEL_FOCAL:
+                return None
+            shown = "a singular block" if k is None else f"focal length {min(k[0], k[1]):.3g}"
+            return InputError(f"cameras[{view}]", f"an {{R, T}} camera ({shown}) maps to calibrated image "
+                                                  "coordinates, whose size in pixels is unknown, so a noise model in "
+                                                  f"pixels cannot be applied: give its intrinsics cameras[{view}].K "
+                                                  f"(with this view's features in pixels), or {fix}")
+        if k is None:
+            return None
+        fx, fy, skew, _, _ = k
+        f = min(fx, fy)
+        metric = abs(skew) <= 1e-6 * f and abs(fx - fy) <= 1e-6 * f
+        if not metric or f >= MIN_PIXEL_FOCAL:
+            return None
+        return InputError(f"cameras[{view}].P", f"this camera is [R|t] up to intrinsics of focal length {f:.3g} image "
+                                                "units (no skew, square pixels), so its image coordinates are "
+                                                "calibrated or normalised, not pixels, and a noise model in pixels "
+                                                f"cannot be applied: {fix}")
 
     @property
     def m(self) -> int:
@@ -249,6 +297,16 @@ class _Reader:
 
 
 def _camera(reader: _Reader, cam: dict[str, Any], path: str) -> Camera:
+    if "K" in cam:  # intrinsics with {R, T} or {cayley, T}: Π = [K R, K T] (footnote 6), features in pixels
+        rest = {k: v for k, v in cam.items() if k != "K"}
+        if sorted(rest) not in (["R", "T"], ["T", "cayley"]):
+            given = ", ".join(sorted(cam))
+            raise InputError(path, f"K (intrinsics) goes with {{R, T}} or {{cayley, T}}; got {given} (a P camera "
+                                   "already holds its intrinsics)")
+        K = _intrinsics(reader, cam["K"], f"{path}.K")
+        inner = _camera(reader, rest, path)
+        return Camera(matmul(K, inner.R), [sum((K[i][k] * inner.T[k] for k in range(1, 3)), K[i][0] * inner.T[0])
+                                           for i in range(3)])
     keys = sorted(cam)
     if keys == ["R", "T"]:
         R = reader.matrix(cam["R"], f"{path}.R")
@@ -261,7 +319,20 @@ def _camera(reader: _Reader, cam: dict[str, Any], path: str) -> Camera:
     if keys == ["P"]:
         return Camera.from_P(reader.matrix(cam["P"], f"{path}.P"))
     given = ", ".join(keys) if keys else "nothing"
-    raise InputError(path, f"give exactly one of {{R, T}}, {{P}} or {{cayley, T}}; got {given}")
+    raise InputError(path, f"give exactly one of {{R, T}}, {{P}} or {{cayley, T}} (the first and the last may add K, "
+                           f"the intrinsics); got {given}")
+
+
+def _intrinsics(reader: _Reader, rows: Any, path: str) -> Matrix:
+    """K = [[f_x, s, c_x], [0, f_y, c_y], [0, 0, 1]] (OpenCV's cameraMatrix): upper triangular, invertible."""
+    K = reader.matrix(rows, path)
+    for i, j in ((1, 0), (2, 0), (2, 1)):
+        if K[i][j] != 0:
+            raise InputError(f"{path}[{i}][{j}]", "intrinsics are upper triangular [[fx, s, cx], [0, fy, cy], "
+                                                  f"[0, 0, 1]]; this entry must be 0, got {K[i][j]}")
+    if any(K[i][i] == 0 for i in range(3)):
+        raise InputError(path, "singular intrinsics: fx, fy and K[2][2] must be nonzero")
+    return K
 
 
 def _has_float(value: Any) -> bool:
@@ -327,6 +398,12 @@ def _build(obj: dict[str, Any], any_float: bool) -> Scene:
         raise InputError("pattern.rows", f"{len(rows_json)} row groups but {m} views; give one list for "
                                          f"each of views 2..{m} ([] omits a view)")
     cams = [_camera(reader, c, f"cameras[{i}]") for i, c in enumerate(obj["cameras"])]
+    forms = ["K" if "K" in c else "P" if "P" in c else "R" for c in obj["cameras"]]
+    for i, (form, view) in enumerate(zip(forms, obj["views"], strict=False)):
+        if form == "K" and "pixels" in view:
+            raise InputError(f"views[{i}].pixels", f"cameras[{i}].K already says that this view's features are in "
+                                                   "pixels; give the intrinsics once (K, or pixels with an {R, T} "
+                                                   "camera and calibrated features)")
     views: list[dict[str, dict[str, Vector]]] = []
     for i, view in enumerate(obj["views"]):
         views.append({
@@ -384,7 +461,8 @@ def _build(obj: dict[str, Any], any_float: bool) -> Scene:
     return Scene(name=obj.get("name", ""), exact=not reader.inexact, cameras=normalized, frame=frame, d1=d1,
                  rows=rows, plane=plane, ground_truth_points=gt_points, ground_truth_lines=gt_lines,
                  views=views, expect=obj.get("expect", {}), segments=segments, pixels=pixels,
-                 d1_name=obj["pattern"]["D1"].split(":", 1)[1], row_names=row_names)
+                 d1_name=obj["pattern"]["D1"].split(":", 1)[1], row_names=row_names, camera_forms=forms,
+                 given_blocks=[c.R for c in cams])
 
 
 def _segments(reader: _Reader, view: dict[str, Any], features: dict[str, dict[str, Vector]], i: int

@@ -8,9 +8,11 @@ the verdict of `mvrank.numeric.measured` (holds / violated / undecided under S p
 every true track also gets a **mismatched twin** (`mvrank.numeric.twins`: one view's feature replaced by another
 track's feature in that view, seeded), so the table says how the verdict treats features that do not correspond:
 how many twins are caught (violated or undecided), how many of the decided ones are violated, and the area under
-the ROC curve of the statistic −log₁₀ p (true tracks against twins; also over decided tracks only).
-``--json`` writes one JSON object per track (JSON Lines, atomically), ``--plot`` the ROC curves and the histogram
-of the statistic. Exit status 0, or 2 for bad input.
+the ROC curve of the statistic −log₁₀ p (true tracks against twins; also over decided tracks only); `LEGEND`
+explains the table's columns.
+``--json`` writes one JSON object per track (JSON Lines, atomically, always; each tagged ``"format":
+"mvrank-tracks/1"`` and described by ``tracks.schema.json`` beside this module), ``--plot`` the ROC curves and the
+histogram of the statistic. Exit status 0, or 2 for bad input.
 """
 
 from __future__ import annotations
@@ -26,6 +28,27 @@ from pathlib import Path
 from typing import Any
 
 from mvrank.errors import InputError
+from mvrank.output import progress_bar
+from mvrank.output import table as text_table
+
+FORMAT = "mvrank-tracks/1"  # the tag of every line of ``--json FILE`` (schema: tracks.schema.json)
+SCHEMA = "tracks.schema.json"
+
+#: what the summary table's columns hold (printed above the table and in ``mvrank tracks --help``)
+COLUMNS = (
+    ("tracks", "true tracks seen in at least --min-views views"),
+    ("holds, violated, undecided", "their verdicts under the stated noise"),
+    ("viol%", "violated / tracks: false alarms on true tracks"),
+    ("twins", "mismatched twins: one view's feature replaced by another track's"),
+    ("t-viol, t-undec, t-holds", "the twins' verdicts: violated, undecided, holds"),
+    ("caught%", "(t-viol + t-undec) / twins: the twins not passed as holding"),
+    ("dec-viol%", "t-viol / (t-viol + t-holds): of the decided twins, those found violated"),
+    ("AUC", "area under the ROC curve of the statistic -log10 p, true tracks against twins "
+            "(1: every twin scores above every true track; 0.5: chance)"),
+    ("AUC-dec", "the same over decided tracks only (undecided ones left out)"),
+    ("-", "no twins (scene files have no track indices to swap features between)"),
+)
+LEGEND = "Columns: " + "; ".join(f"{c} = {m}" for c, m in COLUMNS)
 
 
 def add_parser(sub: Any) -> None:
@@ -34,7 +57,9 @@ def add_parser(sub: Any) -> None:
         "tracks", help="the noise verdict on every track of measured data (with mismatched twins)",
         description="Check every point and line track of an Oxford VGG data set (or of scene files) against the "
                     "rank condition under a stated image noise (mvrank.numeric.measured), together with a "
-                    "mismatched twin of each track; print a summary table, optionally JSON per track and a plot.")
+                    "mismatched twin of each track; print a summary table, optionally JSON per track and a plot.",
+        epilog=LEGEND + ". --json FILE: JSON Lines, one object per track tagged \"format\": \"mvrank-tracks/1\" "
+               "(JSON Schema: mvrank/tracks.schema.json).")
     p.add_argument("inputs", nargs="+", metavar="DIR|SCENE",
                    help="VGG data set folders, a folder of vgg-* sets, scene files or JSON Lines files of scenes")
     p.add_argument("--noise-px", type=float, default=None, metavar="S",
@@ -46,7 +71,8 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--no-twins", action="store_true", help="check the true tracks only")
     p.add_argument("--min-views", type=int, default=3, metavar="N",
                    help="tracks seen in at least N views (default 3, at least 2)")
-    p.add_argument("--json", metavar="FILE", help="write one JSON object per track here (JSON Lines, atomically)")
+    p.add_argument("--json", metavar="FILE",
+                   help="write one JSON object per track here (JSON Lines, atomically; format mvrank-tracks/1)")
     p.add_argument("--plot", metavar="FILE.png", help="write the ROC curves and the histogram of the statistic")
     p.set_defaults(run=run)
 
@@ -72,7 +98,7 @@ class Row:
     def to_json(self) -> dict[str, Any]:
         from mvrank.numeric.measured import report_float
 
-        out = {"source": self.source, "kind": self.kind, "track": self.track, "twin": self.twin, "scene": self.scene,
+        out = {"format": FORMAT, "source": self.source, "kind": self.kind, "track": self.track, "twin": self.twin, "scene": self.scene,
                "verdict": self.result.verdict, "score": report_float(self.score)}
         if self.twin:
             out.update(replaced_view=self.replaced_view, donor=self.donor)
@@ -224,8 +250,8 @@ def _num(x: float | None) -> str:
     return "-" if x is None else f"{x:.4f}"
 
 
-def table(summary: Sequence[dict[str, Any]]) -> str:
-    """The summary as a fixed-width table."""
+def table(summary: Sequence[dict[str, Any]], legend: bool = True) -> str:
+    """The summary as a table (columns never run together), under the `LEGEND` of its columns."""
     head = ["source", "kind", "tracks", "holds", "violated", "undecided", "viol%", "twins", "t-viol", "t-undec",
             "t-holds", "caught%", "dec-viol%", "AUC", "AUC-dec"]
     lines = []
@@ -240,9 +266,11 @@ def table(summary: Sequence[dict[str, Any]]) -> str:
         else:
             cells += ["-"] * 8
         lines.append(cells)
-    widths = [max(len(h), *(len(c[i]) for c in lines)) for i, h in enumerate(head)]
-    fmt = "  ".join(f"{{:{'<' if i < 2 else '>'}{w}}}" for i, w in enumerate(widths))
-    return "\n".join([fmt.format(*head), fmt.format(*("-" * w for w in widths))] + [fmt.format(*c) for c in lines])
+    text = text_table(head, lines, right=range(2, len(head)))
+    if not legend:
+        return text
+    width = max(len(c) for c, _ in COLUMNS)
+    return "\n".join(f"{c.ljust(width)}  {m}" for c, m in COLUMNS) + "\n\n" + text
 
 
 def plot(rows: Sequence[Row], path: str, alpha: float) -> None:
@@ -361,11 +389,10 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _bar(total: int) -> Any:
-    if not sys.stderr.isatty():
-        return None
-    from tqdm import tqdm
+    """A progress bar on a terminal (`mvrank.output.progress_bar`), None otherwise."""
+    from mvrank.output import show_progress
 
-    return tqdm(total=total, desc="tracks", unit="batch", leave=False, file=sys.stderr)
+    return progress_bar(total=total, desc="tracks", unit="batch") if show_progress() else None
 
 
-__all__ = ["Row", "add_parser", "auc", "check_scenes", "check_set", "plot", "resolve", "run", "summarise", "table"]
+__all__ = ["COLUMNS", "FORMAT", "LEGEND", "SCHEMA", "Row", "add_parser", "auc", "check_scenes", "check_set", "plot", "resolve", "run", "summarise", "table"]

@@ -184,15 +184,22 @@ def track_of_scene(scene: Any) -> Track:
     the first two pixel cameras (`canonical_cameras`), and M (eq. 50) is built there from the pixel features: so
     the start, and with it the whole fit, is the same (to rounding) whatever image coordinates and world frame
     the scene was written in. Raises `InputError` naming the field when the noise model cannot be stated: a line
-    without measured endpoints (``views[i].segments``), or a plane row (53), which the model does not cover.
+    without measured endpoints (``views[i].segments``), a plane row (53), which the model does not cover, or a
+    view whose image coordinates cannot be read in pixels (calibrated coordinates without ``cameras[i].K`` or
+    ``views[i].pixels``: `mvrank.scene.Scene.pixel_scale_problem`).
     """
     from mvrank.geometry import Camera
     from mvrank.matrix import Feature
     from mvrank.numeric.floatrank import float_matrix
 
     if scene.plane is not None:
-        raise InputError("plane", "the noise model does not cover the plane row (53); check this scene without "
-                                  "--noise-px")
+        raise InputError("plane", "the noise model does not cover the plane row (53); check this scene without a "
+                                  "noise model")
+    used = [0] + [k + 1 for k, group in enumerate(scene.rows) if group]
+    for view in used:  # pixels only where the scene says what a pixel is (`Scene.pixel_scale_problem`): no guess
+        problem = scene.pixel_scale_problem(view)
+        if problem is not None:
+            raise problem
     pix = [np.eye(3) if A is None else np.array([[float(e) for e in row] for row in A]) for A in
            (scene.pixels or [None] * scene.m)]
     cams = canonical_cameras([pix[i] @ np.array([[float(e) for e in row] for row in c.P])

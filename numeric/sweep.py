@@ -17,6 +17,9 @@ Both are written to the JSON with everything needed to rebuild them (kind, seed,
 Work is cut into chunks of scene indices and handed to a `concurrent.futures` executor (a process pool, or a
 `dask.distributed` client's executor); results are put back in index order, so any number of workers gives
 the same JSON.
+
+The JSON (`FORMAT`, ``mvrank-sweep/1``) is described by ``sweep.schema.json`` beside this module
+(``mvrank.schemas.validator("mvrank.numeric", "sweep.schema.json")``).
 """
 
 from __future__ import annotations
@@ -29,8 +32,12 @@ from typing import Any
 
 from mvrank.numeric.scenes import KINDS, MAX_VIEWS, all_kinds, generate
 from mvrank.numeric.verdict import rank_verdict
+from mvrank.output import table as text_table
 from mvrank.theorem import instance_name, theorem_case
 
+FORMAT = "mvrank-sweep/1"
+SCHEMA = "sweep.schema.json"
+VERDICTS = ("holds", "violated", "degenerate", "undecided")
 CHUNK = 250
 SEED_STRIDE = 10**9
 NEAR_K = 60
@@ -174,7 +181,7 @@ def summarise(claim: str, seed: int, scenes: int, kinds: list[str], records: lis
             c["counterexamples"] += r["counterexample"]
             c["unexpected"] += r["unexpected"]
             problems.append(r)
-    return {"format": "mvrank-sweep/1", "claim": claim, "statement": CLAIMS[claim].text, "seed": seed,
+    return {"format": FORMAT, "claim": claim, "statement": CLAIMS[claim].text, "seed": seed,
             "scenes": scenes, "precision": precision, "kinds": kinds, "counts": counts,
             "counterexamples": sum(c["counterexamples"] for c in counts.values()),
             "unexpected": sum(c["unexpected"] for c in counts.values()), "problems": problems}
@@ -198,19 +205,21 @@ def _executor(kind: str, workers: int) -> tuple[Executor | None, Callable[[], No
     raise ValueError(f"unknown executor {kind!r}; choose local or dask")
 
 
+def default_out(claim: str, seed: int) -> str:
+    """The file `mvrank sweep` writes without ``--out`` (in the current folder)."""
+    return f"sweep-{claim}-seed{seed}.json"
+
+
 def render_json(result: dict[str, Any]) -> str:
     return json.dumps(result, indent=1, sort_keys=True, ensure_ascii=False) + "\n"
 
 
 def table(result: dict[str, Any]) -> str:
-    head = ["kind", "holds", "violated", "degenerate", "undecided", "counterexamples", "unexpected"]
+    """A title line, then the verdicts, counterexamples and unexpected scenes per kind and in total."""
+    head = ["kind", *VERDICTS, "counterexamples", "unexpected"]
     rows = [[k, *(str(result["counts"][k][h]) for h in head[1:])] for k in result["kinds"]]
     total = ["total", *(str(sum(result["counts"][k][h] for k in result["kinds"])) for h in head[1:])]
     rows.append(total)
-    widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(head)]
-    lines = [f"{result['claim']}: {result['statement']} — {result['scenes']} scenes, seed {result['seed']}, "
-             f"precision {result['precision']}",
-             "  ".join(h.ljust(w) for h, w in zip(head, widths, strict=True)),
-             "  ".join("-" * w for w in widths)]
-    lines += ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)) for r in rows]
-    return "\n".join(lines)
+    title = (f"{result['claim']}: {result['statement']} — {result['scenes']} scenes, seed {result['seed']}, "
+             f"precision {result['precision']}")
+    return title + "\n" + text_table(head, rows, right=range(1, len(head)))

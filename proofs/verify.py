@@ -21,8 +21,9 @@ too). `decide` then gives the status:
 6. no proof, and searches or sweeps that ran without a counterexample → ``verified``;
 7. otherwise ``open`` with the claim's `open_reason`.
 
-The JSON (`FORMAT`) holds no timings, so the same seed gives byte-identical JSON for any number of workers; the
-table and the Markdown report add the seconds each claim took.
+The JSON (`FORMAT`, described by the JSON Schema ``verify.schema.json`` beside this module) holds no timings, so
+the same seed gives byte-identical JSON for any number of workers; the table and the Markdown report add the
+seconds each claim took.
 """
 
 from __future__ import annotations
@@ -42,11 +43,13 @@ from typing import Any
 import flint
 
 from mvrank import __version__
+from mvrank.output import table as text_table
 from mvrank.proofs import registry
 from mvrank.proofs.claims import STATUSES, Claim, Size, Statement
 from mvrank.proofs.kernel import Step, Uses
 
 FORMAT = "mvrank-verify/1"
+SCHEMA = "verify.schema.json"  # beside this module: the JSON Schema of `to_json`'s object
 PAPER = "Ma, Huang, Vidal, Košecká, Sastry, Rank Conditions on the Multiple-View Matrix, IJCV 2004"
 PARTS = ("proof", "refute", "evidence")
 
@@ -328,10 +331,7 @@ def render_json(obj: dict[str, Any]) -> str:
 def table(results: list[ClaimResult], width: int = 44) -> str:
     head = ("claim", "status", "evidence", "s")
     rows = [(r.claim.id, r.status, _clip(summary(r), width + 30), f"{r.seconds:.2f}") for r in results]
-    widths = [max(len(h), *(len(row[i]) for row in rows)) for i, h in enumerate(head)]
-    lines = ["  ".join(h.ljust(w) for h, w in zip(head, widths, strict=True)),
-             "  ".join("-" * w for w in widths)]
-    lines += ["  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip() for row in rows]
+    lines = [text_table(head, rows, right={3})]  # columns never run together, whatever a value's length
     counts: dict[str, int] = {}
     for r in results:
         counts[r.status] = counts.get(r.status, 0) + 1

@@ -4,6 +4,9 @@ Answers the ideal-theoretic questions of `mvrank.symbolic.questions` with Singul
 `mvrank.symbolic.multiview.CAMERA_SETS`. Exit status: 0 answered; 2 bad usage or no Singular (the message says
 how to install it, or a question out of reach with ``--cameras symbolic``); 1 when Singular failed on a question
 (the message quotes it). With ``all --cameras symbolic`` only the questions within reach are asked.
+
+``--json`` prints one object (`FORMAT`, ``mvrank-ideals/1``) holding every answer, described by the JSON Schema
+``ideals.schema.json`` beside this module.
 """
 
 from __future__ import annotations
@@ -13,8 +16,10 @@ import json
 import sys
 from typing import Any
 
-from mvrank.output import write_atomically
+from mvrank.output import progress_bar, write_atomically
 
+FORMAT = "mvrank-ideals/1"
+SCHEMA = "ideals.schema.json"
 CAMERA_SETS = ("generic", "collinear", "coplanar", "coincident")  # = multiview.CAMERA_SETS (a test checks)
 
 
@@ -30,7 +35,8 @@ def add_parser(sub: Any) -> None:
     q.add_argument("--cameras", nargs="+", default=["generic"], choices=[*CAMERA_SETS, "symbolic"],
                    help="camera sets (default generic)")
     q.add_argument("--seed", type=int, default=0, metavar="S", help="seed of the cameras (and planes, weights)")
-    q.add_argument("--json", action="store_true", help="print the mvrank-ideals/1 JSON object")
+    q.add_argument("--json", action="store_true",
+                   help="print the mvrank-ideals/1 JSON object (JSON Schema: mvrank/symbolic/ideals.schema.json)")
     q.add_argument("--out", metavar="FILE", help="write the output here (atomically) instead of standard output")
     q.set_defaults(run=run)
 
@@ -56,8 +62,9 @@ def run(args: argparse.Namespace) -> int:
     from mvrank.symbolic.singular import SingularError, find_singular
 
     if args.question == "list":
+        width = max(len(q) for q in QUESTIONS)
         for q in QUESTIONS.values():
-            print(f"{q.name:22} m ≥ {q.min_views}  {q.title}  [{', '.join(q.statements)}]")
+            print(f"{q.name.ljust(width)}  m ≥ {q.min_views}  {q.title}  [{', '.join(q.statements)}]")
         return 0
     names = list(QUESTIONS) if args.question == "all" else [args.question]
     if names[0] not in QUESTIONS:
@@ -81,11 +88,7 @@ def run(args: argparse.Namespace) -> int:
     jobs = [(n, m, k) for k in args.cameras for m in args.views for n in names if QUESTIONS[n].min_views <= m
             and (k != "symbolic" or args.question != "all" or QUESTIONS[n].symbolic >= m)]
     print(f"mvrank ideals: {len(jobs)} question(s), seed {args.seed}, Singular at {path} ({how})", file=sys.stderr)
-    items: Any = jobs
-    if sys.stderr.isatty():
-        from tqdm import tqdm
-
-        items = tqdm(jobs, desc="ideals", unit="question", leave=False, file=sys.stderr)
+    items = progress_bar(jobs, total=len(jobs), desc="ideals", unit="question")
     answers = []
     for name, m, kind in items:
         try:
@@ -97,7 +100,7 @@ def run(args: argparse.Namespace) -> int:
             print(f"mvrank ideals: --cameras {kind}: {exc}", file=sys.stderr)
             return 2
     if args.json:
-        text = json.dumps({"format": "mvrank-ideals/1", "seed": args.seed,
+        text = json.dumps({"format": FORMAT, "seed": args.seed,
                            "answers": [a.as_json() for a in answers]}, indent=1, ensure_ascii=False) + "\n"
     else:
         lines = []

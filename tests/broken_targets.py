@@ -13,7 +13,9 @@ from mvrank.reference import reference as exact
 
 
 def _with(**tasks):
-    return SimpleNamespace(NAME="broken", version=lambda: "0", **tasks)
+    """A target of `tasks` that declares what the NumPy reference it wraps lacks (no minimal or nonlinear
+    solvers): its failures are then its mistake, not a declined minimal sample."""
+    return SimpleNamespace(NAME="broken", version=lambda: "0", **{"CAPABILITIES": dict(good.CAPABILITIES), **tasks})
 
 
 # E transposed: x₁ᵀEx₂ instead of x₂ᵀEx₁ (the views swapped)
@@ -83,7 +85,7 @@ def _c2w_xyzw(R, t):
 
 # a correct implementation that speaks camera-to-world poses with xyzw quaternions (not broken: mapped)
 camera_to_world_xyzw = SimpleNamespace(
-    NAME="c2w", version=lambda: "0",
+    NAME="c2w", version=lambda: "0", CAPABILITIES=dict(good.CAPABILITIES),
     relative_pose=lambda E, x1, x2: (lambda p: None if p is None else _c2w_xyzw(*p))(good.relative_pose(E, x1, x2)),
     absolute_pose=lambda X, x: [_c2w_xyzw(R, t) for R, t in good.absolute_pose(X, x)],
     decompose_essential=lambda E: [_c2w_xyzw(R, t) for R, t in good.decompose_essential(E)],

@@ -99,12 +99,18 @@ def test_directories_are_walked_in_sorted_order_without_hidden_files(tmp_path, c
     assert err == f"{tmp_path / 'void'}: file: a directory without .json or .jsonl scene files\n"
 
 
-def test_one_file_gives_one_object_else_json_lines(tmp_path, capsys):
+def test_json_is_json_lines_whatever_the_number_of_inputs(tmp_path, capsys):
+    """One shape: one line per scene, each tagged with the format, for one scene file as for many."""
     code, out, _ = _run(capsys, "--json", EX / "points-4view.json")
-    assert code == 0 and out.startswith("{\n") and json.loads(out)["file"] == str(EX / "points-4view.json")
+    assert code == 0 and len(out.splitlines()) == 1 and out.endswith("}\n")
+    report = json.loads(out)
+    assert report["format"] == checking.FORMAT == "mvrank-check/1" and report["file"] == str(EX / "points-4view.json")
+    assert list(report)[:2] == ["format", "file"] and "line" not in report
     one = _jsonl(tmp_path / "one.jsonl", [json.dumps(_doc())])
     code, out, _ = _run(capsys, "--json", one)
     assert len(out.splitlines()) == 1 and json.loads(out)["line"] == 1
+    code, out, _ = _run(capsys, "--json", EX / "points-4view.json", EX / "line-4view.json")
+    assert [json.loads(x)["format"] for x in out.splitlines()] == ["mvrank-check/1"] * 2
 
 
 def test_exit_status_mismatch_and_bad_input(tmp_path, capsys):

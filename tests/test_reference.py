@@ -120,11 +120,14 @@ def test_exact_reference_passes_every_vector(docs):
 
 def test_numpy_reference_meets_the_tolerance_where_it_answers(numpy_report):
     """A correct float64 implementation passes every vector but the minimal and sub-linear samples, which it
-    declines (it has no nonlinear solvers)."""
-    assert numpy_report.failed
-    for r in numpy_report.failed:
+    declines as it declares (CAPABILITIES: no minimal, no nonlinear solvers): nothing fails."""
+    assert not numpy_report.failed, numpy_report.table()
+    declined = numpy_report.declined_as_declared
+    assert len(declined) == 13
+    for r in declined:
         assert {"minimal-sample", "nonlinear-sample"} & set(r.vector["flags"]), r.to_json()
-        assert r.judgement.reason.startswith("declined"), r.to_json()
+        assert r.vector["result"] == "valid" and r.judgement.reason.startswith("declined"), r.to_json()
+    assert numpy_report.totals == {"passed": 136, "declined-as-declared": 13}
     answered = [r for r in numpy_report.rows if r.judgement.residual is not None and r.vector["result"] == "valid"
                 and r.task != "trifocal"]
     assert answered and max(r.judgement.residual for r in answered) < 1e-10
@@ -133,10 +136,12 @@ def test_numpy_reference_meets_the_tolerance_where_it_answers(numpy_report):
 @pytest.mark.parametrize("name", sorted(BROKEN))
 def test_each_broken_callable_is_caught(name, docs, numpy_report):
     report = runner.validate(runner.from_object(name, BROKEN[name]), docs, progress=False)
+    assert not numpy_report.failed
     caught = _failed_ids(report) - _failed_ids(numpy_report)
     assert caught, f"{name} passed every vector the correct implementation passes"
-    flags = {f for r in report.failed for f in r.vector["flags"]}
-    assert flags
+    # caught by its mistake, not by declining a sample it declares it cannot solve
+    assert not [r for r in report.failed if {"minimal-sample", "nonlinear-sample"} & set(r.vector["flags"])
+                and r.judgement.reason.startswith("declined")], name
 
 
 def test_which_flags_catch_which_mistake(docs):
@@ -214,9 +219,11 @@ def test_missing_library_is_reported_not_applicable(monkeypatch, docs):
 
 def test_callable_errors_are_clear(capsys):
     assert main(["validate", "--callable", "no_such_module_xyz:f"]) == 2
-    assert "cannot import 'no_such_module_xyz'" in capsys.readouterr().err
+    assert "--callable no_such_module_xyz:f: no module named 'no_such_module_xyz'" in capsys.readouterr().err
+    assert main(["validate", "--callable", "json"]) == 2
+    assert "--callable json: module json offers none of the protocol's tasks" in capsys.readouterr().err
     assert main(["validate", "--callable", "json:dumps"]) == 2
-    assert "offers none of the protocol's tasks" in capsys.readouterr().err
+    assert "--callable json:dumps: the function dumps() is not a task of the protocol" in capsys.readouterr().err
     assert main(["validate", "nonsense"]) == 2
     assert "unknown target 'nonsense'" in capsys.readouterr().err
     assert main(["validate"]) == 2
@@ -228,10 +235,11 @@ def test_validate_cli_exit_status_and_json(tmp_path, capsys):
     assert main(["validate", "exact", "--families", "planes", "--out", str(out)]) == 0
     assert f"total: {n} passed, 0 failed" in capsys.readouterr().out
     rep = json.loads(out.read_text())
-    assert rep["format"] == "mvrank-validate/1" and rep["totals"] == {"passed": n}
+    assert rep["format"] == "mvrank-validate/2" and len(rep["targets"]) == 1
+    assert rep["targets"][0]["totals"] == {"passed": n, "failed": 0, "declined_as_declared": 0, "not_applicable": 0}
     assert main(["validate", "--callable", "broken_targets:h33_normalised", "--families", "planes", "--json"]) == 1
     data = json.loads(capsys.readouterr().out)
-    failed = [r for r in data["results"] if r["outcome"] == "failed"]
+    failed = [r for r in data["targets"][0]["results"] if r["outcome"] == "failed"]
     assert len(failed) == 1 and failed[0]["flags"] == ["h33-zero"] and "ZeroDivisionError" in failed[0]["exception"]
 
 
@@ -365,14 +373,14 @@ def test_conventions_are_mapped_not_assumed(docs, capsys):
     spec = "broken_targets:camera_to_world_xyzw"
 
     def failures(*flags):
-        main(["validate", "--callable", spec, "--families", *fams, "--json", *flags])
-        rows = json.loads(capsys.readouterr().out)["results"]
-        return [r for r in rows if r["outcome"] == "failed"], [r for r in rows if r["outcome"] == "passed"]
+        status = main(["validate", "--callable", spec, "--families", *fams, "--json", *flags])
+        rows = json.loads(capsys.readouterr().out)["targets"][0]["results"]
+        return status, [r for r in rows if r["outcome"] == "failed"], [r for r in rows if r["outcome"] == "passed"]
 
-    failed, passed = failures("--poses", "camera-to-world", "--rotation", "xyzw")
-    assert len(passed) >= 10  # the pose tasks; only the minimal samples, which the NumPy reference declines, fail
-    assert all("minimal-sample" in r["flags"] and r["reason"].startswith("declined") for r in failed)
-    failed, passed = failures()
+    status, failed, passed = failures("--poses", "camera-to-world", "--rotation", "xyzw")
+    assert len(passed) >= 10 and not failed and status == 0  # the pose tasks; P3P samples declined as declared
+    status, failed, passed = failures()
+    assert status == 1
     assert not [r for r in passed if r["result"] == "valid"]  # only declines of invalid vectors pass
     assert any("malformed answer: R has shape (4,)" in r["reason"] for r in failed)
     assert main(["validate", "exact", "--poses", "camera-to-world"]) == 2

@@ -188,11 +188,14 @@ CASES: list[Any] = [
          "cameras[0]", "the first camera's 3×4 matrix has rank < 3"),
     # --- cameras ---
     Case("camera-R-and-P", _both_R_and_P, "cameras[0]",
-         "give exactly one of {R, T}, {P} or {cayley, T}; got P, R, T"),
+         "give exactly one of {R, T}, {P} or {cayley, T} (the first and the last may add K, the intrinsics); "
+         "got P, R, T"),
     Case("camera-only-T", setting(("cameras", 1), {"T": [1, 0, 0]}), "cameras[1]",
-         "give exactly one of {R, T}, {P} or {cayley, T}; got T"),
+         "give exactly one of {R, T}, {P} or {cayley, T} (the first and the last may add K, the intrinsics); "
+         "got T"),
     Case("camera-empty", setting(("cameras", 1), {}), "cameras[1]",
-         "give exactly one of {R, T}, {P} or {cayley, T}; got nothing"),
+         "give exactly one of {R, T}, {P} or {cayley, T} (the first and the last may add K, the intrinsics); "
+         "got nothing"),
     # --- pattern and views ---
     Case("pattern-missing-feature", setting(("pattern", "rows", 1), ["point:q"]), "pattern.rows[1][0]",
          '"point:q" is not a feature of view 3 (views[2] has point:p)'),
@@ -215,7 +218,12 @@ CASES: list[Any] = [
                    "views[1].points", "expected a feature name"),
     Case("reference-trailing-newline", setting(("pattern", "rows", 1), ["point:p\n"]), "pattern.rows[1][0]",
                    "expected a feature reference"),
-    Case("unknown-camera-field", setting(("cameras", 1, "K"), [1, 0, 0]), "cameras[1]", 'unknown field "K"'),
+    Case("unknown-camera-field", setting(("cameras", 1, "F"), [1, 0, 0]), "cameras[1]", 'unknown field "F"'),
+    Case("intrinsics-not-triangular", setting(("cameras", 1, "K"), [[800, 0, 320], [1, 800, 240], [0, 0, 1]]),
+         "cameras[1].K[1][0]", "intrinsics are upper triangular"),
+    Case("intrinsics-singular", setting(("cameras", 1, "K"), [[0, 0, 320], [0, 800, 240], [0, 0, 1]]),
+         "cameras[1].K", "singular intrinsics"),
+    Case("intrinsics-wrong-shape", setting(("cameras", 1, "K"), [1, 0, 0]), "cameras[1].K[0]", "expected an array"),
     Case("expect-negative-rank", setting(("expect", "rank"), -1), "expect.rank", "expected a number ≥ 0, got -1"),
     Case("expect-bad-verdict", setting(("expect", "verdict"), "fine"), "expect.verdict",
          'expected one of "holds", "violated", "degenerate", "undecided", got "fine"'),

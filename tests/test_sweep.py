@@ -22,8 +22,40 @@ def test_same_seed_same_bytes_with_one_and_two_workers(tmp_path, capsys):
     total = sum(sum(v for k, v in c.items() if k in ("holds", "violated", "degenerate", "undecided"))
                 for c in result["counts"].values())
     assert total == 600
-    out = capsys.readouterr().out
-    assert "total" in out and "wrote" in out
+    shown = capsys.readouterr()
+    assert "total" in shown.out and "wrote" not in shown.out  # the table on standard output, the file named on stderr
+    assert f"mvrank sweep: wrote {tmp_path / 'w2.json'}: 0 counterexamples, 0 unexpected\n" in shown.err
+    assert "chunk" not in shown.err and "%|" not in shown.err  # standard error is not a terminal: no progress bar
+
+
+def test_without_out_the_default_file_is_named_by_its_absolute_path(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    assert main(["sweep", "lemma-1", "--scenes", "20", "--seed", "2"]) == 0
+    target = tmp_path / sweep.default_out("lemma-1", 2)
+    assert target.name == "sweep-lemma-1-seed2.json" and json.loads(target.read_text())["format"] == sweep.FORMAT
+    err = capsys.readouterr().err
+    assert f"mvrank sweep: wrote {target}: 0 counterexamples, 0 unexpected\n" in err and str(target).startswith("/")
+
+
+def test_out_dash_writes_the_json_to_standard_output(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    assert main(["sweep", "lemma-1", "--scenes", "20", "--seed", "2", "--out", "-"]) == 0
+    shown = capsys.readouterr()
+    assert json.loads(shown.out) == sweep.run_sweep("lemma-1", 20, 2)
+    assert "total" in shown.err and list(tmp_path.iterdir()) == []
+
+
+def test_sweep_table_columns_never_run_together():
+    counts = {"holds": 123456789, "violated": 31186144939, "degenerate": 0, "undecided": 7, "counterexamples": 1,
+              "unexpected": 12345678901234}
+    result = {"claim": "lemma-1", "statement": "s", "scenes": 1, "seed": 0, "precision": "exact",
+              "kinds": ["a-very-long-kind-name-indeed", "k"], "counts": {"a-very-long-kind-name-indeed": counts, "k": counts}}
+    lines = sweep.table(result).splitlines()
+    head = lines[1].split()
+    assert head == ["kind", "holds", "violated", "degenerate", "undecided", "counterexamples", "unexpected"]
+    for line in lines[3:]:
+        assert len(line.split()) == len(head), line
+    assert lines[3].split()[1:3] == ["123456789", "31186144939"]
 
 
 def test_counts_match_an_independent_recount():

@@ -3,13 +3,18 @@
 ``mvrank vectors [--out DIR] [--seed S] [--families F …]`` writes one ``FAMILY.json`` per family and
 ``vectors.schema.json`` (`mvrank.reference.corpus`); the same seed gives byte-identical files.
 
-``mvrank validate [TARGET …] [--callable MODULE[:ATTR]] [--families F …] [--vectors DIR] [--seed S] [--json]
-[--markdown] [--out FILE] [--poses world-to-camera|camera-to-world] [--rotation matrix|matrix-rows|wxyz|xyzw|rotvec]``
-runs each target (``opencv``, ``pycolmap``, ``poselib``, ``exact``, or a callable of
-the protocol, `mvrank.reference.protocol`) on every vector and prints, per family, task and flag, how many passed,
-failed and were not applicable, then every failure with its evidence. Exit status 0 when no vector failed, 1 when
-some did, 2 on bad usage or a bad corpus file. A library that is not installed is reported with the reason and
-counts as not applicable.
+``mvrank validate [TARGET …] [--callable MODULE[:ATTR] | PATH.py[:ATTR] …] [--families F …] [--vectors DIR]
+[--seed S] [--json | --markdown] [--out FILE] [--poses world-to-camera|camera-to-world]
+[--rotation matrix|matrix-rows|wxyz|xyzw|rotvec]`` runs each target (``opencv``, ``pycolmap``, ``poselib``,
+``exact``, or a callable of the protocol, `mvrank.reference.protocol`, loaded by `mvrank.reference.loader`: a
+module of the current folder or of ``sys.path``, or a file) on every vector. The text report gives, per target,
+every failure with its evidence first, then one line per family, task and flag that has something to show
+(passed, failed, declined as declared, not applicable; the rows where nothing applied collapse into one line),
+and the totals. ``--json`` / ``--out`` give one ``mvrank-validate/2`` object (`mvrank.reference.runner.document`,
+``validate.schema.json``) whatever the number of targets. Exit status 0 when no vector failed (declines a target
+declared in its ``CAPABILITIES`` are not failures), 1 when some did, 2 on bad usage, a target that cannot be
+loaded or declares something invalid, or a bad corpus file. A library that is not installed is reported with the
+reason and counts as not applicable. Progress bars are drawn only when standard error is a terminal.
 """
 
 from __future__ import annotations
@@ -35,28 +40,39 @@ def add_parser(sub: Any) -> None:
 
     w = sub.add_parser("validate", help="run OpenCV, pycolmap, PoseLib or your own code on the reference vectors",
                        description="Call a target on every reference vector and judge each answer (passed, "
-                                   "failed, not applicable) with the exact residual and the tolerance. Exit 0 when "
-                                   "nothing failed, 1 when something did, 2 on bad usage.")
+                                   "failed, declined as declared, not applicable) with the exact residual and the "
+                                   "tolerance. Exit 0 when nothing failed, 1 when something did, 2 on bad usage.",
+                       epilog="Your own code: a module or file offering protocol functions by name (essential, "
+                              "triangulate, …; see mvrank.reference.protocol). A linear implementation without "
+                              "minimal or nonlinear solvers declares CAPABILITIES = {'minimal': False, "
+                              "'nonlinear': False}; raise mvrank.reference.protocol.NotApplicable for an input it "
+                              "does not take.")
     w.add_argument("targets", nargs="*", metavar="TARGET",
                    help="opencv, pycolmap, poselib (the library adapters: pip install 'mvrank[validate]'), exact "
                         "(mvrank's exact reference)")
     w.add_argument("--callable", dest="callables", action="append", default=[], metavar="MODULE[:ATTR]",
-                   help="your implementation: a module, object or dict offering protocol tasks by name (essential, "
-                        "triangulate, …), or one function named as a task (see mvrank.reference.protocol)")
+                   help="your implementation (repeatable): a module in the current folder or on sys.path "
+                        "(mygeom, pkg.geom:Solver) or a file (./mygeom.py[:ATTR]), offering protocol tasks by name "
+                        "(essential, triangulate, …), or one function named as a task (see "
+                        "mvrank.reference.protocol)")
     w.add_argument("--poses", choices=POSES, default="world-to-camera",
                    help="how the --callable writes poses (default world-to-camera: X_cam = R X + t)")
     w.add_argument("--rotation", choices=ROTATIONS, default="matrix",
                    help="how the --callable writes rotations: matrix (column vectors), matrix-rows (row vectors), "
                         "wxyz / xyzw quaternions, rotvec (axis·angle)")
-    w.add_argument("--families", nargs="+", choices=FAMILIES, metavar="F", help="only these families")
+    w.add_argument("--families", nargs="+", choices=FAMILIES, metavar="F",
+                   help=f"only these families ({', '.join(FAMILIES)}; default all)")
     w.add_argument("--vectors", metavar="DIR",
                    help="read the corpus from DIR (written by mvrank vectors) instead of generating it")
     w.add_argument("--seed", type=int, default=0, metavar="S", help="seed of the generated corpus (default 0)")
-    w.add_argument("--json", action="store_true", help="print the mvrank-validate/1 report(s) as JSON")
-    w.add_argument("--markdown", action="store_true",
-                   help="print one Markdown table of passed/failed/n.a. per family, task and flag, a column per "
-                        "target")
-    w.add_argument("--out", metavar="FILE", help="also write the JSON report(s) to FILE (atomically)")
+    form = w.add_mutually_exclusive_group()
+    form.add_argument("--json", action="store_true",
+                      help="print the report as one mvrank-validate/2 JSON object (validate.schema.json), one "
+                           "entry per target under \"targets\"")
+    form.add_argument("--markdown", action="store_true",
+                      help="print one Markdown table of passed/failed/declined/n.a. per family, task and flag, a "
+                           "column per target")
+    w.add_argument("--out", metavar="FILE", help="also write the JSON report to FILE (atomically)")
     w.set_defaults(run=_cmd_validate)
 
 
@@ -67,7 +83,8 @@ def _cmd_vectors(args: argparse.Namespace) -> int:
 
     families = tuple(args.families or FAMILIES)
     print(f"mvrank vectors: seed {args.seed}", file=sys.stderr)
-    with tqdm(total=len(families), desc="vectors", unit="family", file=sys.stderr, delay=1.0, leave=False) as bar:
+    with tqdm(total=len(families), desc="vectors", unit="family", file=sys.stderr, delay=1.0, leave=False,
+              disable=not sys.stderr.isatty()) as bar:
         paths = write_corpus(args.out, args.seed, families, progress=lambda _name: bar.update())
     for p in paths:
         if p.name != "vectors.schema.json":
@@ -115,8 +132,8 @@ def _cmd_validate(args: argparse.Namespace) -> int:
 
     specs = list(args.targets) + list(args.callables)
     if not specs:
-        print("mvrank validate: name a target (opencv, pycolmap, poselib, exact) or --callable MODULE[:ATTR]",
-              file=sys.stderr)
+        print("mvrank validate: name a target (opencv, pycolmap, poselib, exact) or --callable MODULE[:ATTR] "
+              "(or --callable PATH.py)", file=sys.stderr)
         return 2
     families = tuple(args.families or FAMILIES)
     for t in args.targets:
@@ -145,8 +162,7 @@ def _cmd_validate(args: argparse.Namespace) -> int:
     if not args.vectors:
         print(f"mvrank validate: corpus {corpus.VERSION}, generated with seed {args.seed}", file=sys.stderr)
     reports = [runner.validate(t, docs, families) for t in targets]
-    data = [r.to_json() for r in reports]
-    text = json.dumps(data[0] if len(data) == 1 else data, indent=1, ensure_ascii=False) + "\n"
+    text = runner.dumps(reports) if args.out or args.json else ""
     if args.out:
         write_atomically(args.out, text)
     if args.json:

@@ -3,7 +3,9 @@
 It exists to substantiate the corpus's tolerance model (a correct, backward-stable float64 implementation meets
 the 1e-9 tolerance on every vector it answers) and as the worked example of a ``--callable`` target:
 ``mvrank validate --callable mvrank.reference.numpy_reference``. It declines (returns ``[]`` / ``None``) where its
-linear algorithm has no unique answer; it has no minimal solvers.
+linear algorithm has no unique answer. It has no minimal solvers (5-point E, 7-point F, P3P) and no nonlinear ones
+(E from 6 points), and says so in ``CAPABILITIES`` (`mvrank.reference.protocol`): its declines of those vectors
+are reported as *declined as declared*, not as failures, and every other vector passes.
 
 - essential / fundamental: the normalised 8-point algorithm (Hartley: centre, scale to √2), the null vector of
   the design matrix, no projection to rank 2 (exact data need none);
@@ -26,6 +28,8 @@ from mvrank.matrix import m_l, m_lp, m_p
 
 NAME = "numpy-reference"
 NOT_APPLICABLE: dict[str, str] = {}
+# linear algorithms only: the minimal-sample and nonlinear-sample vectors are declined, as declared
+CAPABILITIES: dict[str, bool] = {"minimal": False, "nonlinear": False}
 RANK_TOLERANCE = 1e-9
 
 
