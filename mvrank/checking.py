@@ -201,6 +201,7 @@ class Outcome:
     text: str | None
     error: str | None
     as_expected: bool | None
+    floats: bool = False  # a scene holding floats, judged by the float64 tolerance model (no noise model)
 
 
 def check_source(src: Source, opts: Options) -> Outcome:
@@ -219,7 +220,8 @@ def check_source(src: Source, opts: Options) -> Outcome:
     if src.line is not None:
         head["line"] = src.line
     report = {**head, **report}
-    return Outcome(render(report, label, opts), None, report.get("as_expected"))
+    return Outcome(render(report, label, opts), None, report.get("as_expected"),
+                   floats=not scene.exact and opts.noise is None)
 
 
 def render(report: dict[str, Any], label: str, opts: Options) -> str:

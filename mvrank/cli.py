@@ -63,7 +63,7 @@ def _cmd_check(args: argparse.Namespace) -> int:
             return 2
     opts = checking.Options(args.dps, args.float, form, checking.label_width(files), noise)
     outcomes = checking.run(checking.sources(files), opts, args.workers)
-    bad = mismatched = written = 0
+    bad = mismatched = written = floats = 0
     with _report(args.out) as out, _progress(outcomes, None if any(
             f.path.endswith(checking.JSON_LINES) for f in files) else len(files)) as (shown, emit):
         for outcome in shown:
@@ -74,10 +74,16 @@ def _cmd_check(args: argparse.Namespace) -> int:
             if form == "table" and written == 0:
                 emit(checking.table_head(opts.width), out)
             written += 1
+            floats += outcome.floats
             mismatched += outcome.as_expected is False
             emit(outcome.text, out)
     if args.out:
         print(f"wrote {args.out}: {written} report(s)" + (f", {bad} bad input(s)" if bad else ""))
+    if floats:
+        print(f"mvrank check: {floats} scene(s) hold floats and were judged by the float64 tolerance model, which is "
+              "for computed data (another implementation's cameras and features, exact up to rounding); for "
+              "measured images give --noise-px S (the image noise in pixels) to judge them by a noise model",
+              file=sys.stderr)
     return 2 if bad else 1 if mismatched else 0
 
 

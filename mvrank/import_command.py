@@ -23,9 +23,12 @@ def add_parser(sub: Any) -> None:
     p = sub.add_parser(
         "import", help="import a data set's tracks as scenes (JSON Lines)",
         description="Read a multi-view data set and write one mvrank-scene/1 document per track seen in at least "
-                    "--min-views views, one per line (JSON Lines, for 'mvrank check FILE.jsonl'). vgg: a folder of "
-                    "the Oxford VGG multi-view data (###.P, ###.corners, ###.lines, nview-corners, nview-lines, "
-                    "p3d, l3d).")
+                    "--min-views views, one per line (JSON Lines). These are measured images: judge them with a "
+                    "noise model, 'mvrank check FILE.jsonl --noise-px 1' (the image noise in pixels; without it the "
+                    "float64 tolerance model, meant for computed data, calls nearly every measured track violated), "
+                    "or all at once with 'mvrank tracks'. vgg: a folder of the Oxford VGG multi-view data (###.P, "
+                    "###.corners, ###.lines, nview-corners, nview-lines, p3d, l3d); cameras P in pixels, corners "
+                    "and segment endpoints in pixels.")
     p.add_argument("format", choices=FORMATS, help="the data set's format")
     p.add_argument("dir", metavar="DIR", help="the data set's folder")
     p.add_argument("--out", metavar="FILE", help="write the JSON Lines here (atomically) instead of standard output")

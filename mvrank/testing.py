@@ -58,6 +58,9 @@ def _observations(track: Any, m: int, index: int) -> dict[int, Any]:
     """A track as {view: observation}: from a mapping, or a length-m sequence with None / NaN for unseen views."""
     if isinstance(track, Mapping):
         obs = dict(track)
+    elif isinstance(track, str | bytes) or not hasattr(track, "__iter__"):
+        raise TypeError(f"tracks[{index}]: a track is a mapping {{view: observation}} or a sequence over the "
+                        f"{m} cameras (None where unseen), got {type(track).__name__}")
     else:
         obs = {}
         for i, o in enumerate(list(track)):
@@ -68,9 +71,12 @@ def _observations(track: Any, m: int, index: int) -> dict[int, Any]:
             if any(isinstance(v, float) and math.isnan(v) for v in _flatten(flat)):
                 continue
             obs[i] = o
-    for v in obs:
+    for v, o in obs.items():
         if not isinstance(v, int) or not 0 <= v < m:
             raise ValueError(f"tracks[{index}]: view {v!r} is not one of the {m} cameras")
+        if isinstance(o, str | bytes) or not hasattr(o, "__len__"):
+            raise TypeError(f"tracks[{index}][{v}]: an observation is a sequence of numbers (a point (x, y), a "
+                            f"coimage (a, b, c) or a segment ((x0, y0), (x1, y1))), got {type(o).__name__}")
     if len(obs) < 2:
         raise ValueError(f"tracks[{index}]: seen in {len(obs)} view(s); a track needs at least 2")
     return dict(sorted(obs.items()))
@@ -82,7 +88,8 @@ def _flatten(a: Any) -> list:
     return [a]
 
 
-def _scene(cameras: Sequence[Any], obs: dict[int, Any], kind: str, index: int) -> dict[str, Any]:
+def _scene(cameras: Sequence[Any], obs: dict[int, Any], kind: str, index: int,
+           intrinsics: Sequence[Any] | None = None) -> dict[str, Any]:
     views, refs = [], []
     for v, o in obs.items():
         o = _numbers(o)
@@ -103,15 +110,26 @@ def _scene(cameras: Sequence[Any], obs: dict[int, Any], kind: str, index: int) -
                 raise ValueError(f"tracks[{index}][{v}]: an image line is a coimage (a, b, c) or a segment "
                                  "((x0, y0), (x1, y1))")
             refs.append("line:L")
-    return {"format": "mvrank-scene/1", "name": f"track {index}",
-            "cameras": [{"P": _numbers(cameras[v])} for v in obs], "views": views,
+    if intrinsics is None:
+        cams = [{"P": _numbers(cameras[v])} for v in obs]
+    else:  # [R|t] and K, as OpenCV holds a camera: the scene's {K, R, T}
+        cams = []
+        for v in obs:
+            Rt = _numbers(cameras[v])
+            cams.append({"K": _numbers(intrinsics[v]), "R": [row[:3] for row in Rt], "T": [row[3] for row in Rt]})
+    return {"format": "mvrank-scene/1", "name": f"track {index}", "cameras": cams, "views": views,
             "pattern": {"D1": refs[0], "rows": [[r] for r in refs[1:]]}}
 
 
 def assert_rank_conditions(cameras: Sequence[Any], tracks: Iterable[Any], *, kind: str = "points",
                            noise_px: float | None = None, alpha: float | None = None,
-                           allow_undecided: bool = False) -> list[dict[str, Any]]:
+                           allow_undecided: bool = False,
+                           intrinsics: Sequence[Any] | None = None) -> list[dict[str, Any]]:
     """Assert Theorem 1's bound on M for every track seen by `cameras` (3×4 world-to-image matrices).
+
+    Units: with `noise_px` the observations must be in pixels. Give `cameras` as P = K[R|t] with pixel tracks, or
+    as [R|t] with ``intrinsics=[K_0, K_1, …]`` (OpenCV's cameraMatrix per camera) and pixel tracks. Cameras [R|t]
+    with calibrated tracks (K⁻¹u) have no pixel scale: that is a `ValueError` naming the camera, never a guess.
 
     A track is a mapping {view index: observation} or a sequence over the cameras with None (or NaN) where it is
     not seen. Points are (x, y) or homogeneous (x, y, w) in the cameras' image coordinates; with
@@ -128,19 +146,25 @@ def assert_rank_conditions(cameras: Sequence[Any], tracks: Iterable[Any], *, kin
     if kind not in ("points", "lines"):
         raise ValueError(f"kind must be 'points' or 'lines', got {kind!r}")
     cameras = list(cameras)
+    if intrinsics is not None and len(intrinsics) != len(cameras):
+        raise ValueError(f"intrinsics: {len(intrinsics)} matrices for {len(cameras)} cameras; give one K per camera")
     noise = None
     if noise_px is not None:
-        from mvrank.numeric.measured import NoiseModel
+        from mvrank.numeric.measured import DEFAULT_ALPHA, NoiseModel
 
-        noise = NoiseModel.from_options(noise_px, alpha, None)
+        try:
+            noise = NoiseModel(noise_px, DEFAULT_ALPHA if alpha is None else alpha)
+        except ValueError as exc:
+            raise ValueError(str(exc)) from None
     reports, failures = [], []
     for index, track in enumerate(tracks):
         obs = _observations(track, len(cameras), index)
+        views = list(obs)
         try:
-            scene = build_scene(_scene(cameras, obs, kind, index))
+            scene = build_scene(_scene(cameras, obs, kind, index, intrinsics))
+            report = check_scene(scene, noise=noise)
         except InputError as exc:
-            raise ValueError(f"tracks[{index}]: {exc.field}: {exc.message}") from None
-        report = check_scene(scene, noise=noise)
+            raise ValueError(f"tracks[{index}]: {_python_words(exc, views)}") from None
         reports.append(report)
         verdict = report.get("verdict")
         if verdict == "violated" or (verdict == "undecided" and not allow_undecided):
@@ -150,6 +174,28 @@ def assert_rank_conditions(cameras: Sequence[Any], tracks: Iterable[Any], *, kin
         raise AssertionError(f"{len(failures)} of {len(reports)} track(s) fail the rank conditions:\n  "
                              + "\n  ".join(failures))
     return reports
+
+
+def _python_words(exc: Any, views: list[int]) -> str:
+    """An `InputError` of the scene built from a track, in the caller's words: ``views[k].segments.L`` becomes
+    "the observation in view v", ``cameras[k]`` becomes ``cameras[v]`` (v the caller's camera index), and a unit
+    problem names the two ways to give pixels here."""
+    import re
+
+    def view(match: re.Match[str]) -> str:
+        return str(views[int(match.group(1))])
+
+    text = f"{exc.field}: {exc.message}"
+    if "noise model in pixels cannot be applied" in exc.message:
+        camera = re.match(r"cameras\[(\d+)\]", exc.field)
+        why = exc.message.split(": give")[0]
+        where = f"cameras[{view(camera)}]" if camera else "cameras"
+        return (f"{where}: {why}: give the cameras as P = K[R|t] with the tracks in pixels, or as [R|t] with "
+                "intrinsics=[K_0, K_1, …] and the tracks in pixels")
+    text = re.sub(r"cameras\[(\d+)\]\.K", lambda m: f"intrinsics[{view(m)}]", text)
+    text = re.sub(r"views\[(\d+)\](\.(points|lines|segments)\.\w+)?", lambda m: f"the observation in view {view(m)}",
+                  text)
+    return re.sub(r"cameras\[(\d+)\](\.P)?", lambda m: f"cameras[{view(m)}]", text)
 
 
 def _evidence(report: dict[str, Any]) -> str:
