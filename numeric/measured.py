@@ -499,6 +499,19 @@ def _fit_group(g: _Group) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarra
     return r, g.jacobian(), iterations, converged
 
 
+def _no_constraint(track: Track) -> str:
+    """Why a track with no degrees of freedom decides nothing, in the words of its geometry."""
+    n = 2 * len(track.kinds)
+    if len(track.kinds) == 2 and track.hypothesis == "line":
+        return ("no constraint: two image lines are always the images of one line in space (their preimage planes "
+                "meet), so two views of a line cannot show a mismatch (Corollary 3: three views are needed)")
+    if len(track.kinds) == 2:
+        return ("no constraint: a corner's ray and a line's preimage plane always meet, so a point seen in one view "
+                "and a line through it in another cannot show a mismatch; a third view is needed")
+    return (f"no constraint: {n} measured components and as many fitted parameters (0 degrees of freedom), so no "
+            "mismatch can be seen")
+
+
 def _detectable(J: np.ndarray, seg: np.ndarray, hypothesis: Hypothesis) -> np.ndarray:
     """(N, K) redundancy ρ of each observation's 2×2 block of I − J(JᵀJ)⁻¹Jᵀ, in the direction a mismatch of
     that observation can take: any direction for a corner or an image of L; for a line through the image of X,
@@ -516,7 +529,15 @@ def _detectable(J: np.ndarray, seg: np.ndarray, hypothesis: Hypothesis) -> np.nd
     rho = eig[..., 0].copy()
     if hypothesis == "point":
         rho[:, seg] = eig[:, seg, 1]
+        if epipolar(seg):  # two corners: the displacement along the epipolar line is absorbed (a new X on the ray)
+            rho = eig[..., 1].copy()
     return np.clip(rho, 0.0, 1.0)
+
+
+def epipolar(seg: np.ndarray) -> bool:
+    """Whether the observations are two corners: the one constraint of two views is the epipolar one (eq. 18,
+    Lemma 1 for m = 2), and a corner can be seen to be wrong only across its epipolar line, never along it."""
+    return len(seg) == 2 and not seg.any()
 
 
 def fit(tracks: Sequence[Track], model: NoiseModel | None = None) -> list[Result]:
@@ -548,8 +569,8 @@ def _result(model: NoiseModel, dof: int, stat: float, rho: np.ndarray, rms: floa
               "estimate": estimate, "views": track.views, "kinds": track.kinds, "model": model}
     if dof <= 0:
         return Result("undecided", stat, dof, math.nan, 0.0, detectable_px=[math.inf] * len(rho), weakest=None,
-                      reason=f"no constraint: {2 * len(track.kinds)} measured components and as many fitted "
-                             "parameters (0 degrees of freedom), so no mismatch can be seen", **common)
+                      reason=_no_constraint(track), **common)
+    two_views = track.hypothesis == "point" and epipolar(np.array([k == "segment" for k in track.kinds]))
     q = chisquare.isf(model.alpha, dof)
     lam0 = chisquare.noncentrality(model.alpha, dof, model.power)
     with np.errstate(divide="ignore"):
@@ -564,14 +585,22 @@ def _result(model: NoiseModel, dof: int, stat: float, rho: np.ndarray, rms: floa
                   f"not correspond within {model.noise_px:g} px")
     elif bias[weakest] > model.detect:
         verdict = "undecided"
+        where = "across its epipolar line " if two_views else ""
+        other = track.views[1 - weakest] if two_views else None
+        why = (f"the corner of view {other} lies near its epipole (the point is near a camera centre), so the "
+               "epipolar constraint hardly depends on this corner" if two_views else "near-degenerate geometry")
         reason = (f"statistic {stat:.4g} ≤ {q:.4g}, but a mismatch in observation {weakest} (view "
-                  f"{track.views[weakest]}, {track.kinds[weakest]}) smaller than {bias[weakest]:.3g} px would go "
-                  f"unseen with probability > {1 - model.power:g} (detect_px = {model.detect:g}): near-degenerate "
-                  "geometry")
+                  f"{track.views[weakest]}, {track.kinds[weakest]}) {where}smaller than {bias[weakest]:.3g} px "
+                  f"would go unseen with probability > {1 - model.power:g} (detect_px = {model.detect:g}): {why}")
     else:
         verdict = "holds"
         reason = (f"statistic {stat:.4g} ≤ {q:.4g}, the χ²({dof}) quantile at α = {model.alpha:g}; any single "
                   f"mismatch ≥ {model.detect:g} px would have been seen")
+        if two_views:
+            reason = (f"statistic {stat:.4g} ≤ {q:.4g}, the χ²(1) quantile at α = {model.alpha:g} (two views: the "
+                      f"epipolar constraint, eq. 18); any single mismatch that moves a corner ≥ {model.detect:g} px "
+                      "across its epipolar line would have been seen — one along the epipolar line cannot be seen "
+                      "in two views (a third view decides it)")
     return Result(verdict, stat, dof, q, log10_p, detectable_px=[float(b) for b in bias], weakest=weakest,
                   reason=reason, **common)
 

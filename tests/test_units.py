@@ -12,6 +12,7 @@ import json
 
 import numpy as np
 import pytest
+from pixel_rig import K, calibrated, rig
 
 from mvrank.checking import check_scene
 from mvrank.cli import main
@@ -21,37 +22,6 @@ from mvrank.numeric.measured import NoiseModel
 from mvrank.scene import build_scene
 from mvrank.testing import assert_rank_conditions
 
-K = np.array([[800.0, 0.0, 320.0], [0.0, 790.0, 240.0], [0.0, 0.0, 1.0]])
-
-
-def _rotation(rng: np.random.Generator, angle: float) -> np.ndarray:
-    w = rng.normal(size=3)
-    w *= angle / np.linalg.norm(w)
-    W = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
-    return np.eye(3) + np.sin(angle) / angle * W + (1 - np.cos(angle)) / angle**2 * W @ W
-
-
-def _rig(seed: int = 5, m: int = 4) -> tuple[list[np.ndarray], list[np.ndarray], np.ndarray, np.ndarray]:
-    """m cameras [R|T] looking at the origin from ~5 units, a point X and another point Y (both in front)."""
-    rng = np.random.default_rng(seed)
-    Rs, Ts = [np.eye(3)], [np.array([0.0, 0.0, 5.0])]
-    for _ in range(m - 1):
-        R = _rotation(rng, 0.25)
-        Rs.append(R)
-        Ts.append(np.array([0.0, 0.0, 5.0]) + 0.3 * rng.normal(size=3))
-    X = np.array([0.2, -0.1, 0.3])
-    Y = X + np.array([0.4, 0.3, -0.2])
-    return Rs, Ts, X, Y
-
-
-def _calibrated(R: np.ndarray, T: np.ndarray, X: np.ndarray, noise: float = 0.0,
-                rng: np.random.Generator | None = None) -> np.ndarray:
-    x = R @ X + T
-    x = x / x[2]
-    if noise:
-        x[:2] += noise * rng.normal(size=2) / K[0, 0]  # `noise` pixels, in calibrated units
-    return x
-
 
 def _scene(form: str, mismatched: bool, noise: float = 0.3, seed: int = 1) -> dict:
     """The track of X in every view (view 2 sees Y instead when `mismatched`), with cameras given as `form`:
@@ -59,11 +29,11 @@ def _scene(form: str, mismatched: bool, noise: float = 0.3, seed: int = 1) -> di
     and pixel points), ``P-calibrated`` ([R|T], calibrated points), ``P-pixels`` (K[R|T], pixel points),
     ``P-projective`` (K[R|T]·G⁻¹ for a projective G, pixel points)."""
     rng = np.random.default_rng(seed)
-    Rs, Ts, X, Y = _rig()
+    Rs, Ts, X, Y = rig()
     G = np.eye(4) + 0.2 * np.random.default_rng(9).normal(size=(4, 4))
     cams, views = [], []
     for i, (R, T) in enumerate(zip(Rs, Ts, strict=True)):
-        x = _calibrated(R, T, Y if (mismatched and i == 2) else X, noise, rng)
+        x = calibrated(R, T, Y if (mismatched and i == 2) else X, noise, rng)
         u = K @ x
         pixels = form in ("KRT", "P-pixels", "P-projective")
         view = {"points": {"p": (u if pixels else x).tolist()}}
@@ -131,7 +101,7 @@ def test_exact_scenes_are_still_decided_exactly_whatever_their_units():
            "views": [{"points": {"p": [1, 2, 3]}}, {"points": {"p": [1, 0, 1]}}],
            "pattern": {"D1": "point:p", "rows": [["point:p"]]}}
     report = check_scene(build_scene(doc), noise=MODEL)
-    assert report["exact"] is True and "evidence" not in report or report["evidence"].get("method") != "noise-model"
+    assert (report["exact"] is True and "evidence" not in report) or report["evidence"].get("method") != "noise-model"
 
 
 def test_cli_refuses_calibrated_coordinates_under_noise_px_and_names_the_fix(tmp_path, capsys):
@@ -149,7 +119,7 @@ def test_cli_refuses_calibrated_coordinates_under_noise_px_and_names_the_fix(tmp
 
 
 def test_intrinsics_read_from_a_camera_block():
-    Rs, Ts, _, _ = _rig()
+    Rs, _, _, _ = rig()
     fx, fy, skew, cx, cy = intrinsics((-3.0 * K @ Rs[1]).tolist())
     assert np.allclose([fx, fy, skew, cx, cy], [800, 790, 0, 320, 240])
     assert np.allclose(intrinsics(Rs[2].tolist()), [1, 1, 0, 0, 0], atol=1e-12)
@@ -176,11 +146,11 @@ def test_intrinsics_need_R_and_T():
 
 
 def _tracks(pixels: bool, mismatched: bool) -> tuple[list[np.ndarray], list[np.ndarray]]:
-    Rs, Ts, X, Y = _rig()
+    Rs, Ts, X, Y = rig()
     rng = np.random.default_rng(3)
     track = []
     for i, (R, T) in enumerate(zip(Rs, Ts, strict=True)):
-        x = _calibrated(R, T, Y if (mismatched and i == 2) else X, 0.3, rng)
+        x = calibrated(R, T, Y if (mismatched and i == 2) else X, 0.3, rng)
         track.append(((K @ x) if pixels else x)[:2])
     return [np.hstack([R, T[:, None]]) for R, T in zip(Rs, Ts, strict=True)], track
 
