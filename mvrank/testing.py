@@ -241,7 +241,7 @@ def check_case(target: Any, case: Case) -> None:
     row = run_vector(from_object(getattr(target, "__name__", type(target).__name__), target), case.family,
                      case.task, case.vector)
     j = row.judgement
-    if j.outcome == "not-applicable":
+    if j.outcome in ("not-applicable", "declined-as-declared"):  # a task it does not offer, or a solver it lacks
         import pytest
 
         pytest.skip(j.reason)
