@@ -2,7 +2,8 @@
 
 Every image is computed exactly (rationals) from a 3-D point or line and rational cameras
 (Cayley rotations), so each example's rank is known; each file carries its expected result.
-`tests/test_examples.py` checks that this script reproduces the committed files byte for byte.
+`tests/test_examples.py` checks that this script reproduces the committed files byte for byte. The scenes of
+``examples/measured/`` are float pixels with noise, for the noise model (`measured`).
 """
 
 from __future__ import annotations
@@ -249,10 +250,116 @@ def render(obj: Any, indent: str = "") -> str:
     return json.dumps(obj, ensure_ascii=False)
 
 
+# --- measured images: pixels, noise, and the ways to say what a pixel is (examples/measured/) -----------------
+
+K_PX = [[800, 0, 320], [0, 800, 240], [0, 0, 1]]  # OpenCV's cameraMatrix: fx = fy = 800 px, centre (320, 240)
+MEASURED_CAMERAS = [([0.0, 0.0, 0.0], [0.0, 0.0, 5.0]), ([0.02, 0.11, -0.01], [-0.6, 0.05, 5.1]),
+                    ([-0.04, -0.09, 0.02], [0.55, -0.1, 4.9]), ([0.08, 0.03, 0.05], [0.1, 0.5, 5.2])]
+
+
+def _rt(k: int) -> tuple[list[list[float]], list[float]]:
+    s, T = MEASURED_CAMERAS[k]
+    return [[float(e) for e in row] for row in cayley_rotation(s)], T
+
+
+def _calibrated(k: int, X: list[float]) -> list[float]:
+    R, T = _rt(k)
+    y = [sum(R[i][j] * X[j] for j in range(3)) + T[i] for i in range(3)]
+    return [y[0] / y[2], y[1] / y[2]]
+
+
+def _pixel(k: int, X: list[float], rng: Any, sigma: float = 0.5) -> list[float]:
+    """The pixel image of X in view k with Gaussian noise of `sigma` px, rounded to 1/1000 px (as a detector
+    reports it)."""
+    x, y = _calibrated(k, X)
+    return [round(800 * x + 320 + rng.gauss(0, sigma), 3), round(800 * y + 240 + rng.gauss(0, sigma), 3)]
+
+
+def _krt(k: int) -> dict:
+    R, T = _rt(k)
+    return {"K": K_PX, "R": [[round(e, 12) for e in row] for row in R], "T": T}
+
+
+def _pixel_P(k: int) -> dict:
+    R, T = _rt(k)
+    Rt = [R[i] + [T[i]] for i in range(3)]
+    return {"P": [[round(sum(K_PX[i][j] * Rt[j][c] for j in range(3)), 9) for c in range(4)] for i in range(3)]}
+
+
+def measured() -> dict[str, dict]:
+    """Float scenes as measured images come: pixels with ~0.5 px of noise, for ``mvrank check --noise-px 1``.
+    Their verdicts are in their descriptions (and in `tests/test_units.py`); they carry no `expect` block, which
+    states the plain check's result (the float64 tolerance model calls every measured track violated)."""
+    import random
+
+    rng = random.Random(20261222)
+    X, Y = [0.2, -0.1, 0.3], [0.6, 0.2, 0.1]
+    out: dict[str, dict] = {}
+    four = {"D1": "point:p", "rows": [["point:p"]] * 3}
+    out["krt-points"] = {
+        "format": "mvrank-scene/1", "name": "krt-points",
+        "description": "A point seen in four views as OpenCV holds them: intrinsics K, rotation R, translation T, "
+                       "corners in pixels (noise 0.5 px). mvrank check --noise-px 1: holds.",
+        "cameras": [_krt(k) for k in range(4)],
+        "views": [{"points": {"p": [*_pixel(k, X, rng), 1]}} for k in range(4)], "pattern": four}
+    mismatched = json.loads(json.dumps(out["krt-points"]))
+    mismatched["name"] = "krt-points-mismatched"
+    mismatched["description"] = ("The same track with view 3's corner replaced by the image of another point. "
+                                 "mvrank check --noise-px 1: violated.")
+    mismatched["views"][2]["points"]["p"] = [*_pixel(2, Y, rng), 1]
+    out["krt-points-mismatched"] = mismatched
+    out["two-view-points"] = {
+        "format": "mvrank-scene/1", "name": "two-view-points",
+        "description": "Two views (K[R|T] as P, in pixels): the epipolar constraint (eq. 18) is the one check. "
+                       "mvrank check --noise-px 1: holds, for a mismatch across the epipolar line.",
+        "cameras": [_pixel_P(k) for k in range(2)],
+        "views": [{"points": {"p": [*_pixel(k, X, rng), 1]}} for k in range(2)],
+        "pattern": {"D1": "point:p", "rows": [["point:p"]]}}
+    out["calibrated-with-pixels"] = {
+        "format": "mvrank-scene/1", "name": "calibrated-with-pixels",
+        "description": "{R, T} cameras and calibrated points (K^-1 u): each view's pixels = K says what a pixel is. "
+                       "mvrank check --noise-px 1: holds.",
+        "cameras": [{"R": _krt(k)["R"], "T": _krt(k)["T"]} for k in range(4)],
+        "views": [{"points": {"p": [round(c, 12) for c in _inverse_K(_pixel(k, X, rng))]}, "pixels": K_PX}
+                  for k in range(4)],
+        "pattern": four}
+    no_scale = json.loads(json.dumps(out["calibrated-with-pixels"]))
+    for view in no_scale["views"]:
+        del view["pixels"]
+    no_scale["name"] = "calibrated-no-pixels"
+    no_scale["description"] = ("The same calibrated points without pixels: their size in pixels is unknown. "
+                               "mvrank check --noise-px 1: refused (exit 2), naming cameras[0].K and "
+                               "views[0].pixels.")
+    out["calibrated-no-pixels"] = no_scale
+    A, B = [0.1, -0.6, 0.3], [-0.05, 0.6, 0.1]  # across the baselines: preimage planes at wide angles
+    views = []
+    for k, (t0, t1) in enumerate([(0.05, 0.9), (0.2, 0.95), (0.0, 0.7)]):
+        ends = [_pixel(k, [A[i] + t * (B[i] - A[i]) for i in range(3)], rng) for t in (t0, t1)]
+        a, b = [*ends[0], 1.0], [*ends[1], 1.0]
+        coimage = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+        views.append({"lines": {"L": coimage}, "segments": {"L": ends}})
+    out["line-segments"] = {
+        "format": "mvrank-scene/1", "name": "line-segments",
+        "description": "A line seen in three views as detected segments (endpoints in pixels, noise 0.5 px), cameras "
+                       "P = K[R|T] in pixels; the coimage is the cross product of the endpoints. M_l (eq. 23). "
+                       "mvrank check --noise-px 1: holds.",
+        "cameras": [_pixel_P(k) for k in range(3)], "views": views,
+        "pattern": {"D1": "line:L", "rows": [["line:L"], ["line:L"]]}}
+    return out
+
+
+def _inverse_K(u: list[float]) -> list[float]:
+    return [(u[0] - 320) / 800, (u[1] - 240) / 800, 1.0]
+
+
 def main() -> int:
     for name, obj in examples().items():
         (HERE / f"{name}.json").write_text(render(obj) + "\n", encoding="utf-8")
         print(f"wrote examples/{name}.json", file=sys.stderr)
+    (HERE / "measured").mkdir(exist_ok=True)
+    for name, obj in measured().items():
+        (HERE / "measured" / f"{name}.json").write_text(render(obj) + "\n", encoding="utf-8")
+        print(f"wrote examples/measured/{name}.json", file=sys.stderr)
     return 0
 
 
