@@ -4,7 +4,8 @@
 
 Targets: writing the corpus ≤ 20 s, the full OpenCV run ≤ 60 s. Prints, for the corpus and for each target
 (opencv, pycolmap, poselib, the exact reference, the NumPy reference): the wall time of the command (a fresh
-process, as a user runs it) and in-process, the number of vectors, the outcome counts and the ratio to the target.
+process, as a user runs it) and in-process, the number of vectors, the outcome counts (passed, failed, declined as
+declared, not applicable) with the exit status, and the ratio to the target.
 A library that is not installed is listed with the reason.
 """
 
@@ -52,7 +53,8 @@ def main() -> None:
             target_s = OPENCV_TARGET_S if spec == "opencv" else None
             ratio = f"{cli_s / target_s:>8.3f}" if spec == "opencv" else f"{'':>8}"
             print(f"{label:<34}{n:>8}{cli_s:>11.2f}{run_s:>11.3f}{target_s or '—':>10}{ratio}  "
-                  f"{counts['passed']} passed, {counts['failed']} failed, {counts['not-applicable']} n/a "
+                  f"{counts['passed']} passed, {counts['failed']} failed, "
+                  f"{counts['declined-as-declared']} declined as declared, {counts['not-applicable']} n/a "
                   f"({version}; exit {rc})")
 
 

@@ -8,6 +8,7 @@ current one (which is how ``--callable mygeom`` used to fail), with cwd = a fres
 from __future__ import annotations
 
 import argparse
+import json
 import shutil
 import subprocess
 import sys
@@ -28,11 +29,7 @@ COUNTS = {"passed": 11, "failed": 0, "declined_as_declared": 6, "not_applicable"
 def _command() -> list[str]:
     """The console script next to this interpreter, else the module in isolated mode (-I: no cwd on sys.path)."""
     script = Path(sys.executable).with_name("mvrank")
-    if script.exists():
-        return [str(script)]
-    if shutil.which("mvrank") and Path(shutil.which("mvrank")).parent == Path(sys.executable).parent:
-        return [shutil.which("mvrank")]  # pragma: no cover
-    return [sys.executable, "-I", "-m", "mvrank"]
+    return [str(script)] if script.exists() else [sys.executable, "-I", "-m", "mvrank"]
 
 
 def _cli(cwd: Path, *args: str) -> subprocess.CompletedProcess:
@@ -53,8 +50,6 @@ def test_a_module_in_the_current_folder_runs_and_passes(tmp_path):
     shutil.copy(TARGET, tmp_path / "mygeom.py")
     done = _cli(tmp_path, "--callable", "mygeom", "--json", "--out", "report.json")
     assert done.returncode == 0, done.stderr
-    import json
-
     doc = json.loads(done.stdout)
     assert doc == json.loads((tmp_path / "report.json").read_text())
     (entry,) = doc["targets"]
@@ -154,9 +149,13 @@ def test_a_file_named_like_another_module_does_not_shadow_it(tmp_path):
     path = _write(tmp_path, "json", "def essential(x1, x2):\n    return []\n")
     target = loader.load_target(path)
     assert set(target.tasks) == {"essential"}
-    import json
-
     assert hasattr(json, "dumps") and sys.modules["json"] is json  # the standard library's json is untouched
+    (tmp_path / "sub").mkdir()
+    path = _write(tmp_path / "sub", "colorsys", "def essential(x1, x2):\n    return []\n")  # not imported yet
+    assert set(loader.load_target(path).tasks) == {"essential"}
+    import colorsys
+
+    assert hasattr(colorsys, "rgb_to_hsv")  # the standard library's, not the file registered under its name
 
 
 def test_the_text_report_puts_failures_first_and_collapses_empty_rows(tmp_path, capsys):

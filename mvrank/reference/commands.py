@@ -50,7 +50,7 @@ def add_parser(sub: Any) -> None:
     w.add_argument("targets", nargs="*", metavar="TARGET",
                    help="opencv, pycolmap, poselib (the library adapters: pip install 'mvrank[validate]'), exact "
                         "(mvrank's exact reference)")
-    w.add_argument("--callable", dest="callables", action="append", default=[], metavar="MODULE[:ATTR]",
+    w.add_argument("--callable", dest="callables", action="append", default=[], metavar="MODULE|FILE.py[:ATTR]",
                    help="your implementation (repeatable): a module in the current folder or on sys.path "
                         "(mygeom, pkg.geom:Solver) or a file (./mygeom.py[:ATTR]), offering protocol tasks by name "
                         "(essential, triangulate, …), or one function named as a task (see "
@@ -64,7 +64,8 @@ def add_parser(sub: Any) -> None:
                    help=f"only these families ({', '.join(FAMILIES)}; default all)")
     w.add_argument("--vectors", metavar="DIR",
                    help="read the corpus from DIR (written by mvrank vectors) instead of generating it")
-    w.add_argument("--seed", type=int, default=0, metavar="S", help="seed of the generated corpus (default 0)")
+    w.add_argument("--seed", type=int, default=0, metavar="S",
+                   help="seed of the generated corpus (default 0; not used with --vectors)")
     form = w.add_mutually_exclusive_group()
     form.add_argument("--json", action="store_true",
                       help="print the report as one mvrank-validate/2 JSON object (validate.schema.json), one "

@@ -222,8 +222,8 @@ class Report:
         hidden = [c for c in counts if c not in shown]
         if hidden:
             tasks = list(dict.fromkeys(c["task"] for c in hidden))
-            vectors = len({(r.family, r.task, r.vector["tcId"]) for r in self.rows
-                           if r.task in tasks and r.judgement.outcome == "not-applicable"})
+            keys = {(c["family"], c["task"], c["flag"]) for c in hidden}
+            vectors = sum(any((r.family, r.task, f) in keys for f in r.vector["flags"]) for r in self.rows)
             lines.append(f"not applicable, not shown: {len(hidden)} family/task/flag rows, {vectors} vectors, of "
                          f"{', '.join(tasks)}" + ("" if self.target.missing else " (not offered, or NotApplicable)"))
         totals = self.totals
