@@ -300,5 +300,5 @@ def _context() -> Any:
     return multiprocessing.get_context("spawn")
 
 
-__all__ = ["FORMAT", "SCHEMA", "Options", "Outcome", "Source", "check_scene", "check_source", "label_width", "render", "run",
-           "scene_files", "sources", "table_head"]
+__all__ = ["FORMAT", "SCHEMA", "Options", "Outcome", "Source", "check_scene", "check_source", "label_width", "render",
+           "run", "scene_files", "sources", "table_head"]

@@ -352,7 +352,8 @@ def parser() -> argparse.ArgumentParser:
                    help="where the workers run: local processes (default) or a dask.distributed cluster "
                         "(needs mvrank[dask])")
     wp = w.add_mutually_exclusive_group()
-    wp.add_argument("--dps", type=_positive, help="decide with certified ball arithmetic at this many digits")
+    wp.add_argument("--dps", type=_positive, metavar="N",
+                    help="decide with certified ball arithmetic (python-flint arb) at N digits")
     wp.add_argument("--float", action="store_true", help="decide in float64 with the tolerance model")
     w.add_argument("--out", metavar="FILE",
                    help="where to write the JSON result, atomically (default ./sweep-CLAIM-seedS.json); '-' writes "

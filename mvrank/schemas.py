@@ -17,6 +17,9 @@ missing or unknown field is then written ``expected <what belongs here>, got <va
 refuses a JSON token (NaN, a float that overflows, ...) can leave a `Rejected` in its place: no schema
 type matches it, and the error that lands on it reports the reader's reason (or, without one, the
 schema's own message, quoting the token as written).
+
+`OUTPUTS` names the schema of every JSON output of the commands by its ``format`` tag, and
+`output_validator(tag)` gives its validator: ``output_validator(doc["format"]).is_valid(doc)``.
 """
 
 from __future__ import annotations
@@ -42,6 +45,24 @@ class Rejected:
 
     def __repr__(self) -> str:
         return self.text
+
+
+#: every JSON output of `mvrank`: its format tag → (package, schema file), the file beside the module that writes it
+OUTPUTS: dict[str, tuple[str, str]] = {
+    "mvrank-check/1": ("mvrank", "check.schema.json"),  # check --json: JSON Lines, one object per scene
+    "mvrank-tracks/1": ("mvrank", "tracks.schema.json"),  # tracks --json FILE: JSON Lines, one object per track
+    "mvrank-sweep/1": ("mvrank.numeric", "sweep.schema.json"),  # sweep --out FILE
+    "mvrank-section-7/1": ("mvrank.numeric", "section-7.schema.json"),  # reproduce section-7: DIR/section-7.json
+    "mvrank-ideals/1": ("mvrank.symbolic", "ideals.schema.json"),  # ideals --json
+    "mvrank-verify/1": ("mvrank.proofs", "verify.schema.json"),  # verify --json
+    "mvrank-polynomials/1": ("mvrank.symbolic", "polynomials.schema.json"),  # derive --format json
+    "mvrank-validate/2": ("mvrank.reference", "validate.schema.json"),  # validate --json
+}
+
+
+def output_validator(tag: str) -> jsonschema.protocols.Validator:
+    """The validator of the JSON output whose ``format`` is `tag` (`OUTPUTS`); `KeyError` for an unknown tag."""
+    return validator(*OUTPUTS[tag])
 
 
 def load_schema(package: str, name: str) -> dict[str, Any]:
@@ -152,5 +173,5 @@ def first_error(validator: jsonschema.protocols.Validator, obj: Any, root: str =
     return None if error is None else schema_error(error, root)
 
 
-__all__ = ["Rejected", "fast_validator", "first_error", "json_type", "known_valid", "load_schema", "schema_error",
-           "show", "validator"]
+__all__ = ["OUTPUTS", "Rejected", "fast_validator", "first_error", "json_type", "known_valid", "load_schema",
+           "output_validator", "schema_error", "show", "validator"]

@@ -98,8 +98,8 @@ class Row:
     def to_json(self) -> dict[str, Any]:
         from mvrank.numeric.measured import report_float
 
-        out = {"format": FORMAT, "source": self.source, "kind": self.kind, "track": self.track, "twin": self.twin, "scene": self.scene,
-               "verdict": self.result.verdict, "score": report_float(self.score)}
+        out = {"format": FORMAT, "source": self.source, "kind": self.kind, "track": self.track, "twin": self.twin,
+               "scene": self.scene, "verdict": self.result.verdict, "score": report_float(self.score)}
         if self.twin:
             out.update(replaced_view=self.replaced_view, donor=self.donor)
         out["evidence"] = self.result.to_json()
@@ -395,4 +395,5 @@ def _bar(total: int) -> Any:
     return progress_bar(total=total, desc="tracks", unit="batch") if show_progress() else None
 
 
-__all__ = ["COLUMNS", "FORMAT", "LEGEND", "SCHEMA", "Row", "add_parser", "auc", "check_scenes", "check_set", "plot", "resolve", "run", "summarise", "table"]
+__all__ = ["COLUMNS", "FORMAT", "LEGEND", "SCHEMA", "Row", "add_parser", "auc", "check_scenes", "check_set", "plot",
+           "resolve", "run", "summarise", "table"]

@@ -7,7 +7,8 @@ import pytest
 
 from mvrank import schemas
 
-SHIPPED = [("mvrank", "scene.schema.json"), ("mvrank.symbolic", "polynomials.schema.json")]
+# the scene files, and every JSON output (polynomials.schema.json among them; tests/test_output_formats.py)
+SHIPPED = [("mvrank", "scene.schema.json"), *schemas.OUTPUTS.values()]
 
 
 @pytest.mark.parametrize("package, name", SHIPPED)

@@ -49,7 +49,8 @@ def test_sweep_table_columns_never_run_together():
     counts = {"holds": 123456789, "violated": 31186144939, "degenerate": 0, "undecided": 7, "counterexamples": 1,
               "unexpected": 12345678901234}
     result = {"claim": "lemma-1", "statement": "s", "scenes": 1, "seed": 0, "precision": "exact",
-              "kinds": ["a-very-long-kind-name-indeed", "k"], "counts": {"a-very-long-kind-name-indeed": counts, "k": counts}}
+              "kinds": ["a-very-long-kind-name-indeed", "k"],
+              "counts": {"a-very-long-kind-name-indeed": counts, "k": counts}}
     lines = sweep.table(result).splitlines()
     head = lines[1].split()
     assert head == ["kind", "holds", "violated", "degenerate", "undecided", "counterexamples", "unexpected"]
