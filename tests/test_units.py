@@ -185,3 +185,24 @@ def test_assert_rank_conditions_bad_inputs_name_the_argument():
         assert_rank_conditions(cams, [track], noise_px=1.0, intrinsics=[K])
     with pytest.raises(ValueError, match="noise_px: expected a positive number"):
         assert_rank_conditions(cams, [track], noise_px=-1.0)
+
+
+def test_float_scenes_checked_without_a_noise_model_get_a_hint_on_stderr(capsys):
+    from pathlib import Path
+
+    ex = Path(__file__).resolve().parents[1] / "examples"
+    assert main(["check", str(ex / "measured" / "krt-points.json")]) == 0
+    out, err = capsys.readouterr()
+    assert "violated" in out  # the tolerance model on measured data: what the hint is about
+    assert "float64 tolerance model" in err and "--noise-px" in err
+    assert main(["check", str(ex / "points-4view.json")]) == 0  # exact: no hint
+    assert "--noise-px" not in capsys.readouterr().err
+    assert main(["check", str(ex / "measured" / "krt-points.json"), "--noise-px", "1"]) == 0  # with it: none
+    out, err = capsys.readouterr()
+    assert "holds" in out and "--noise-px" not in err
+
+
+def test_import_vgg_help_points_at_noise_px(capsys):
+    with pytest.raises(SystemExit):
+        main(["import", "--help"])
+    assert "--noise-px" in capsys.readouterr().out
