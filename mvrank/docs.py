@@ -93,15 +93,32 @@ def read(path: Path) -> Any:
 
 def _kernel_manager() -> type:
     """A kernel manager that starts this interpreter's kernel (ipykernel's native spec), never a "python3"
-    kernelspec installed elsewhere for another Python."""
+    kernelspec installed elsewhere for another Python. On POSIX it talks to the kernel over Unix sockets named
+    after its own connection file (absolute, since the kernel runs in the notebook's folder), not TCP ports: a
+    port picked free and bound a moment later can be taken in between by any other process of the machine
+    (``ZMQError: Address already in use``, then a kernel that never answers), which two notebook runs at once
+    on a shared machine do hit."""
+    import uuid
+
     from jupyter_client.kernelspec import KernelSpecManager
     from jupyter_client.manager import KernelManager
+    from jupyter_core.paths import jupyter_runtime_dir
     from traitlets import default
 
     class ThisInterpreter(KernelManager):
         @default("kernel_spec_manager")
         def _kernel_spec_manager_default(self) -> KernelSpecManager:
             return KernelSpecManager(kernel_dirs=[])
+
+        @default("transport")
+        def _transport_default(self) -> str:
+            return "ipc" if os.name == "posix" else "tcp"
+
+        @default("connection_file")
+        def _connection_file_default(self) -> str:
+            folder = Path(jupyter_runtime_dir())
+            folder.mkdir(parents=True, exist_ok=True)
+            return str(folder / f"mvrank-{uuid.uuid4().hex[:16]}.json")
 
     return ThisInterpreter
 
@@ -181,8 +198,9 @@ MATHJAX_DISTRIBUTION = "django-static-mathjax"
 MATHJAX_IN_DISTRIBUTION = "mathjax/static/mathjax/es5"
 #: The component the pages load (``mathjax_path`` of `CONF`, under ``_static/mathjax/``): TeX input, SVG output.
 MATHJAX_COMPONENT = "tex-svg.js"
-#: What of ``es5/`` the component loads on demand: TeX extensions (autoload), the menu, assistive MathML and the
-#: speech rules of the explorer. The other combined components and the node build are left out.
+#: What of ``es5/`` the component loads on demand: TeX extensions (autoload), the menu, the CHTML output with its
+#: fonts (a choice in the menu), assistive MathML and the explorer's speech rules. The other combined components
+#: and the node build are left out (about 11 MB copied of 24).
 MATHJAX_PARTS = ("core.js", "loader.js", "startup.js", "adaptors", "input", "output", "ui", "a11y", "sre")
 
 

@@ -351,12 +351,14 @@ def find_sets(root: str | os.PathLike[str]) -> list[Path]:
 
 
 def default_data_root() -> Path | None:
-    """Where the data sets are: ``$MVRANK_DATA`` if set, else ``/work/shared/data`` if it exists, else
-    ``../shared/data`` relative to the current folder if it exists, else None."""
+    """Where the data sets are: ``$MVRANK_DATA`` if set, else the first folder that exists of ``shared/data``
+    beside the checkout this package was loaded from (found from the package, so from any current folder),
+    ``../shared/data`` relative to the current folder, ``/work/shared/data``; else None."""
     env = os.environ.get("MVRANK_DATA")
     if env:
         return Path(env)
-    for candidate in (Path("/work/shared/data"), Path.cwd().parent / "shared" / "data"):
+    beside = Path(__file__).resolve().parents[2] / "shared" / "data"
+    for candidate in (beside, Path.cwd().parent / "shared" / "data", Path("/work/shared/data")):
         if candidate.is_dir():
             return candidate
     return None

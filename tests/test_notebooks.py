@@ -9,7 +9,9 @@ gives the same outputs, and the site builds with no broken internal link.
 from __future__ import annotations
 
 import json
+import os
 import re
+import shutil
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
@@ -153,6 +155,10 @@ def test_the_site_builds_with_no_broken_link(executed: dict, tmp_path: Path) -> 
     assert all(f'href="{name}.html"' in index for name in docs.ORDER)
     api = (site / "api" / "mvrank" / "matrix.html").read_text(encoding="utf-8")
     assert "multiple_view_matrix" in api and "eq. 50" in api.replace("(50)", "eq. 50")
+    assert (site / "_static" / "mathjax" / docs.MATHJAX_COMPONENT).is_file()  # formulas typeset offline
+    for name in docs.ORDER:
+        page = (site / f"{name}.html").read_text(encoding="utf-8")
+        assert f'src="_static/mathjax/{docs.MATHJAX_COMPONENT}' in page and "cdn.jsdelivr" not in page, name
 
 
 def test_the_link_check_finds_broken_links_and_missing_alt(tmp_path: Path) -> None:
@@ -165,6 +171,81 @@ def test_the_link_check_finds_broken_links_and_missing_alt(tmp_path: Path) -> No
     assert any("missing.html: no such file" in p for p in problems)
     assert any("no id 'there' in b.html" in p for p in problems)
     assert any("without alt text" in p for p in problems)
+
+
+def test_the_link_check_finds_what_a_page_loads_from_the_network(tmp_path: Path) -> None:
+    (tmp_path / "a.html").write_text('<script src="https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-svg.js"></script>'
+                                     '<link rel="stylesheet" href="//fonts.example.org/a.css">'
+                                     '<link rel="preconnect" href="https://fonts.example.org">'
+                                     '<a href="https://example.org/paper">a link, not a load</a>'
+                                     '<img alt="a picture" src="data:image/png;base64,AA"/>', encoding="utf-8")
+    problems = docs.check_links(tmp_path)
+    assert len(problems) == 2 and all("loaded from the network" in p for p in problems)
+    assert "<script> https://cdn.jsdelivr.net" in problems[0] and "<link> //fonts.example.org/a.css" in problems[1]
+
+
+def test_mathjax_comes_from_its_pip_package_or_the_error_names_it(monkeypatch, capsys, tmp_path: Path) -> None:
+    from mvrank.cli import main
+
+    found = docs.mathjax_source()
+    assert (found / docs.MATHJAX_COMPONENT).is_file() and (found / "input" / "tex" / "extensions").is_dir()
+    copied = docs.copy_mathjax(tmp_path / "_static")
+    assert (copied / docs.MATHJAX_COMPONENT).is_file() and not (copied / "tex-chtml-full-speech.js").exists()
+
+    monkeypatch.setattr(docs, "MATHJAX_DISTRIBUTION", "no-such-mathjax-distribution")
+    with pytest.raises(docs.SiteError, match="pip install no-such-mathjax-distribution"):
+        docs.mathjax_source()
+
+    def never(*args, **kwargs):
+        raise AssertionError("the notebooks ran although the site could not be built")
+
+    monkeypatch.setattr(docs, "execute_all", never)
+    assert main(["docs", "--out", str(tmp_path / "site")]) == 2
+    assert "no-such-mathjax-distribution, which is not installed" in capsys.readouterr().err
+    assert not (tmp_path / "site").exists()
+
+
+def test_a_site_of_some_notebooks_lists_those_only() -> None:
+    index = (NOTEBOOKS / "index.md").read_text(encoding="utf-8")
+    assert docs.landing_page(index, docs.ORDER) == index
+    cut = docs.landing_page(index, ["theorem-1", "lemma-1"])
+    toctree = cut.split("```{toctree}", 1)[1].split("```", 1)[0]
+    assert [line.strip() for line in toctree.splitlines() if line.strip() and not line.startswith(":")] == [
+        "lemma-1", "theorem-1"]
+    assert cut.split("```{toctree}")[0] == index.split("```{toctree}")[0] and cut.endswith(index[-60:])
+
+
+def test_no_notebook_reads_a_path_relative_to_its_folder() -> None:
+    for path in docs.sources(NOTEBOOKS):
+        for cell in docs.read(path).cells:
+            if cell.cell_type == "code":
+                assert not re.search(r"""["'](\.\.?/|examples/|notebooks/)""", cell.source), (path.name, cell.source)
+
+
+def test_the_examples_are_found_from_the_package(monkeypatch, tmp_path: Path) -> None:
+    folder = course.examples_dir()
+    assert folder == Path(__file__).resolve().parent.parent / "examples" and (folder / "points-4view.json").is_file()
+    monkeypatch.setattr(course, "EXAMPLES", tmp_path / "examples")
+    with pytest.raises(course.ExamplesNotFound, match=r"not in .*examples: they ship with a checkout"):
+        course.examples_dir()
+    here = Path.cwd()
+    with pytest.raises(ZeroDivisionError), course.in_folder(tmp_path):
+        assert Path.cwd() == tmp_path.resolve()
+        _ = 1 / 0
+    assert Path.cwd() == here
+
+
+def test_the_introduction_runs_from_any_folder(tmp_path: Path, monkeypatch) -> None:
+    elsewhere = tmp_path / "elsewhere"  # no ../examples beside it: the kernel starts in the notebook's folder
+    elsewhere.mkdir()
+    copy = shutil.copy(NOTEBOOKS / "introduction.md", elsewhere / "introduction.md")
+    monkeypatch.chdir(tmp_path)
+    nb = docs.execute(Path(copy))
+    check = next(c for c in nb.cells if c.cell_type == "code" and '"check"' in c.source)
+    shown = "".join(o.get("text", "") for o in check.outputs)
+    for name in ("points-4view.json", "point-on-baseline.json", "point-on-line.json", "lines-through-point.json"):
+        assert f"\n{name} " in shown, shown
+    assert "degenerate" in shown and str(tmp_path) not in shown
 
 
 def _write_notebook(path: Path, *cells: str) -> Path:
@@ -225,10 +306,17 @@ def test_mvrank_docs_builds_replaces_and_refuses(executed: dict, tmp_path: Path,
 
 
 def test_the_kernel_is_this_interpreter_with_warnings_fatal(tmp_path: Path) -> None:
+    # and, on POSIX, it is reached over Unix sockets (no TCP port for another process to take before it binds)
+    transport = "ipc" if os.name == "posix" else "tcp"
     path = _write_notebook(tmp_path / "probe.md", "import sys, warnings\n"
                            f"assert sys.executable == {sys.executable!r}, sys.executable\n"
                            "assert warnings.filters[0][0] == 'error' or any(f[0] == 'error' and f[2] is Warning "
-                           "for f in warnings.filters)\nprint('ok')")
+                           "for f in warnings.filters)\n"
+                           "import json, pathlib\nfrom ipykernel.connect import get_connection_file\n"
+                           "info = json.loads(pathlib.Path(get_connection_file()).read_text())\n"
+                           f"assert info['transport'] == {transport!r}, info\n"
+                           "assert info['transport'] == 'tcp' or pathlib.Path(info['ip']).is_absolute(), info\n"
+                           "print('ok')")
     nb = docs.execute(path)
     assert nb.cells[0].outputs[0]["text"] == "ok\n"
 
