@@ -102,4 +102,4 @@ def skip_without_singular(steps: list) -> None:
     import pytest
 
     if any(s.kind == "ideal" for s in steps) and find_singular()[0] is None:
-        pytest.skip(f"Singular not found ({find_singular()[1]}): the ideal steps are not computed")
+        pytest.skip(f"{find_singular()[1]}: the ideal steps are not computed")

@@ -364,7 +364,7 @@ def _numbers(lines: list[str]) -> list[Fraction]:
     return out
 
 
-@pytest.mark.skipif(_singular() is None, reason=f"Singular not found: {find_singular()[1]}")
+@pytest.mark.skipif(_singular() is None, reason=find_singular()[1])
 @pytest.mark.parametrize("name", NAMES)
 def test_singular_reads_the_ideal(sets, name, tmp_path):
     cs = sets[name]

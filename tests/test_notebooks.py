@@ -39,8 +39,7 @@ def executed() -> dict[str, nbformat.NotebookNode]:
 
     singular, why = find_singular()
     if singular is None:  # the notebooks assert the ideal-level statuses, which Singular decides
-        pytest.skip(f"Singular not found ({why}): the notebooks show the ideal-level statuses it decides; "
-                    f"apt-get install singular, or pip install '.[ideals]'")
+        pytest.skip(f"{why}: the notebooks show the ideal-level statuses it decides")
     return docs.execute_all(docs.sources(NOTEBOOKS), workers=2)
 
 

@@ -107,8 +107,7 @@ def site(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
     singular, why = find_singular()
     if singular is None:  # theorem-1 asserts the ideal-level statuses, which Singular decides
-        pytest.skip(f"Singular not found ({why}): the notebooks show the ideal-level statuses it decides; "
-                    f"apt-get install singular, or pip install '.[ideals]'")
+        pytest.skip(f"{why}: the notebooks show the ideal-level statuses it decides")
     executed = docs.execute_all([NOTEBOOKS / f"{name}.md" for name in PAGES], workers=2)
     out = tmp_path_factory.mktemp("site") / "site"
     docs.build_site(executed, NOTEBOOKS, out, api=False)

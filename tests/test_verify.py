@@ -56,10 +56,15 @@ def test_claim_ids_are_unique_and_every_uses_step_cites_a_claim():
 
 def test_every_status_is_the_expected_one_and_every_step_holds(quick):
     assert {r.claim.id: r.status for r in quick} == EXPECTED
+    missing = find_singular()[0] is None
     for r in quick:
         for s in r.steps:  # an experiment that does not measure what the text says is a finding, not a failure
-            assert s.ok or (s.kind == "experiment" and r.status == "not-reproduced"), (r.claim.id, s.part, s.text,
-                                                                                      s.detail)
+            # without Singular an ideal step is not computed (never guessed): its claim is open, said in the table
+            not_computed = s.kind == "ideal" and bool((s.data or {}).get("not_computed"))
+            assert s.ok or (s.kind == "experiment" and r.status == "not-reproduced") or (
+                missing and not_computed and r.status in ("open", "false-as-stated")), (r.claim.id, s.part, s.text,
+                                                                                         s.detail)
+            assert not not_computed or missing, (r.claim.id, "Singular is here but the step was not computed")
 
 
 def test_every_claim_has_a_status_with_evidence(quick):
@@ -233,7 +238,7 @@ def test_certificates_recheck_in_macaulay2(exported):
     assert not bad
 
 
-@pytest.mark.skipif(find_singular()[0] is None, reason=f"Singular not found: {find_singular()[1]}")
+@pytest.mark.skipif(find_singular()[0] is None, reason=find_singular()[1])
 def test_certificates_recheck_in_singular(exported):
     bad = []
     for path in (p for p in exported if p.endswith(".sing")):
@@ -326,7 +331,7 @@ def test_the_table_names_the_claims_open_without_singular_and_how_to_install_it(
 
 def test_a_full_table_with_singular_has_no_such_line():
     if find_singular()[0] is None:
-        pytest.skip(f"Singular not found: {find_singular()[1]}")
+        pytest.skip(find_singular()[1])
     results = verify.run(["corollary-1/generators"], True, 0, 1, None)
     assert verify.without_singular(results) == []
     assert "Singular was not found" not in verify.table(results)
