@@ -56,10 +56,10 @@ def run(args: argparse.Namespace) -> int:
     except docs.SiteError as exc:
         return _fail(str(exc), 2)
 
-    from tqdm import tqdm
+    from mvrank.output import progress_bar
 
-    def bar(items: Any, n: int) -> Any:
-        return tqdm(items, total=n, desc="notebooks", unit="nb", file=sys.stderr)
+    def bar(items: Any, n: int) -> Any:  # drawn only on a terminal (mvrank.output.show_progress)
+        return progress_bar(items, total=n, desc="notebooks", unit="nb", leave=True)
 
     try:
         executed = docs.execute_all(paths, workers=args.workers, progress=bar)
