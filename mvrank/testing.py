@@ -192,6 +192,10 @@ def _python_words(exc: Any, views: list[int]) -> str:
         where = f"cameras[{view(camera)}]" if camera else "cameras"
         return (f"{where}: {why}: give the cameras as P = K[R|t] with the tracks in pixels, or as [R|t] with "
                 "intrinsics=[K_0, K_1, …] and the tracks in pixels")
+    segment = re.match(r"views\[(\d+)\]\.segments\.", exc.field)
+    if segment:
+        return (f"the observation in view {view(segment)} is a coimage (a, b, c), which has no endpoints: a noise "
+                "model in pixels measures a line by its segment; give ((x0, y0), (x1, y1)) in pixels")
     text = re.sub(r"cameras\[(\d+)\]\.K", lambda m: f"intrinsics[{view(m)}]", text)
     text = re.sub(r"views\[(\d+)\](\.(points|lines|segments)\.\w+)?", lambda m: f"the observation in view {view(m)}",
                   text)

@@ -206,3 +206,14 @@ def test_import_vgg_help_points_at_noise_px(capsys):
     with pytest.raises(SystemExit):
         main(["import", "--help"])
     assert "--noise-px" in capsys.readouterr().out
+
+
+def test_assert_rank_conditions_asks_for_segments_in_its_own_words():
+    cams, _ = _tracks(pixels=True, mismatched=False)
+    P = [K @ c for c in cams]
+    with pytest.raises(ValueError) as exc:
+        assert_rank_conditions(P, [[[1.0, 2.0, -300.0], [1.0, 2.0, -310.0], [1.0, 2.5, -320.0]]], kind="lines",
+                               noise_px=1.0)
+    text = str(exc.value)
+    assert text.startswith("tracks[0]: the observation in view 0 is a coimage") and "((x0, y0), (x1, y1))" in text
+    assert "views[" not in text and "segments." not in text
