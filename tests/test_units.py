@@ -126,20 +126,24 @@ def test_intrinsics_read_from_a_camera_block():
     assert intrinsics([[1, 0, 0], [0, 1, 0], [0, 0, 0]]) is None
 
 
-def test_intrinsics_and_pixels_together_are_ambiguous():
-    doc = _scene("KRT", False)
+def _with_pixels_too(doc: dict) -> None:
     doc["views"][1]["pixels"] = K.tolist()
-    with pytest.raises(InputError) as exc:
-        build_scene(doc)
-    assert exc.value.field == "views[1].pixels" and "give the intrinsics once" in exc.value.message
 
 
-def test_intrinsics_need_R_and_T():
-    doc = _scene("P-pixels", False)
+def _with_K_on_P(doc: dict) -> None:
     doc["cameras"][1]["K"] = K.tolist()
+
+
+@pytest.mark.parametrize(("form", "change", "field", "words"), [
+    ("KRT", _with_pixels_too, "views[1].pixels", "give the intrinsics once"),  # ambiguous: K and pixels
+    ("P-pixels", _with_K_on_P, "cameras[1]", "K (intrinsics) goes with {R, T}"),  # a P holds its intrinsics
+])
+def test_intrinsics_given_twice_are_refused(form, change, field, words):
+    doc = _scene(form, False)
+    change(doc)
     with pytest.raises(InputError) as exc:
         build_scene(doc)
-    assert exc.value.field == "cameras[1]" and "K (intrinsics) goes with {R, T}" in exc.value.message
+    assert exc.value.field == field and words in exc.value.message
 
 
 # --- mvrank.testing: the same rule, in a Python caller's words ------------------------------------------------
