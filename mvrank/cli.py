@@ -142,8 +142,9 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     obj = verify.to_json(results, args.quick, args.seed, only)
     if args.json:
         sys.stdout.write(verify.render_json(obj))
-        if verify.without_singular(results):  # the table carries this line; a JSON reader is told on stderr
-            print(f"mvrank verify: {verify.singular_note(verify.without_singular(results))}", file=sys.stderr)
+        missing = verify.without_singular(results)
+        if missing:  # the table carries this line; a JSON reader is told on stderr
+            print(f"mvrank verify: {verify.singular_note(missing)}", file=sys.stderr)
     else:
         print(verify.table(results))
     if args.report:

@@ -291,11 +291,11 @@ def summary(r: ClaimResult) -> str:
             parts.append("counterexample" if s.refutes else "witness")
         elif s.kind == "experiment":
             parts.append(str(s.data.get("summary", "experiment")))
-        elif s.kind == "ideal" and (s.data or {}).get("not_computed"):
+        elif _not_computed(s):
             continue  # counted below
         else:
             parts.append(s.kind)
-    lost = sum(s.kind == "ideal" and bool((s.data or {}).get("not_computed")) for s in r.steps)
+    lost = sum(map(_not_computed, r.steps))
     if lost:
         parts.append(f"{lost} ideal{'s' if lost > 1 else ''} not computed: Singular not found")
     if r.status in ("open", "error") and not parts:
@@ -343,10 +343,14 @@ def table(results: list[ClaimResult], width: int = 44) -> str:
     return "\n".join(lines)
 
 
+def _not_computed(step: Any) -> bool:
+    """An ideal step that did not run because Singular was not found (`kernel.IdealAnswer`: never guessed)."""
+    return step.kind == "ideal" and bool((step.data or {}).get("not_computed"))
+
+
 def without_singular(results: list[ClaimResult]) -> list[str]:
     """The claims left open because their ideal steps could not run: Singular was not found."""
-    return [r.claim.id for r in results if r.status == "open"
-            and any(s.kind == "ideal" and (s.data or {}).get("not_computed") for s in r.steps)]
+    return [r.claim.id for r in results if r.status == "open" and any(map(_not_computed, r.steps))]
 
 
 def singular_note(claims: list[str]) -> str:
