@@ -14,7 +14,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from mvrank.linalg import Matrix, Scalar, Vector, identity, inverse, matmul, zero_like
+from mvrank.linalg import Matrix, Scalar, Vector, identity, inverse, matmul, transpose, zero_like
 
 
 def hat(u: Sequence[Scalar]) -> Matrix:
@@ -137,7 +137,7 @@ def intrinsics(block: Sequence[Sequence[Scalar]]) -> tuple[float, float, float, 
     if not math.isfinite(big) or big == 0:
         return None
     rows = [[e / big for e in row] for row in rows]
-    B = [[sum(rows[i][k] * rows[j][k] for k in range(3)) for j in range(3)] for i in range(3)]
+    B = matmul(rows, transpose(rows))
     if B[2][2] <= 0:
         return None
     B = [[e / B[2][2] for e in row] for row in B]

@@ -31,7 +31,7 @@ from mvrank import schemas
 from mvrank.errors import InputError
 from mvrank.features import Line3, project_point
 from mvrank.geometry import Camera, Frame, NormalizationError, cayley_rotation, intrinsics, normalize_cameras
-from mvrank.linalg import Matrix, Scalar, Vector, cross, det3, dot, matmul
+from mvrank.linalg import Matrix, Scalar, Vector, cross, det3, dot, matmul, matvec
 from mvrank.matrix import Feature, Pattern, multiple_view_matrix, pattern_of
 from mvrank.numbers import MAX_DIGITS, Inexact, NumberError, describe, parse_number, to_float
 from mvrank.schemas import Rejected
@@ -305,8 +305,7 @@ def _camera(reader: _Reader, cam: dict[str, Any], path: str) -> Camera:
                                    "already holds its intrinsics)")
         K = _intrinsics(reader, cam["K"], f"{path}.K")
         inner = _camera(reader, rest, path)
-        return Camera(matmul(K, inner.R), [sum((K[i][k] * inner.T[k] for k in range(1, 3)), K[i][0] * inner.T[0])
-                                           for i in range(3)])
+        return Camera(matmul(K, inner.R), matvec(K, inner.T))
     keys = sorted(cam)
     if keys == ["R", "T"]:
         R = reader.matrix(cam["R"], f"{path}.R")
