@@ -152,10 +152,7 @@ def assert_rank_conditions(cameras: Sequence[Any], tracks: Iterable[Any], *, kin
     if noise_px is not None:
         from mvrank.numeric.measured import DEFAULT_ALPHA, NoiseModel
 
-        try:
-            noise = NoiseModel(noise_px, DEFAULT_ALPHA if alpha is None else alpha)
-        except ValueError as exc:
-            raise ValueError(str(exc)) from None
+        noise = NoiseModel(noise_px, DEFAULT_ALPHA if alpha is None else alpha)  # ValueError names noise_px, alpha
     reports, failures = [], []
     for index, track in enumerate(tracks):
         obs = _observations(track, len(cameras), index)
