@@ -39,8 +39,7 @@ if TYPE_CHECKING:
     from mvrank.numeric.measured import NoiseModel
 
 Form = Literal["jsonl", "table"]
-FORMAT = "mvrank-check/1"  # the tag of every report of `mvrank check --json` (schema: check.schema.json)
-SCHEMA = "check.schema.json"
+FORMAT = "mvrank-check/1"  # the tag of every report of `mvrank check --json` (schema: mvrank.schemas.OUTPUTS)
 JSON_LINES = ".jsonl"
 CHUNK = 32  # sources per task handed to a worker: large enough to amortise the hand-over, small enough to stream
 AHEAD = 4  # tasks in flight per worker
@@ -300,5 +299,5 @@ def _context() -> Any:
     return multiprocessing.get_context("spawn")
 
 
-__all__ = ["FORMAT", "SCHEMA", "Options", "Outcome", "Source", "check_scene", "check_source", "label_width", "render",
+__all__ = ["FORMAT", "Options", "Outcome", "Source", "check_scene", "check_source", "label_width", "render",
            "run", "scene_files", "sources", "table_head"]

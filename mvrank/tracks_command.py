@@ -31,8 +31,7 @@ from mvrank.errors import InputError
 from mvrank.output import progress_bar
 from mvrank.output import table as text_table
 
-FORMAT = "mvrank-tracks/1"  # the tag of every line of ``--json FILE`` (schema: tracks.schema.json)
-SCHEMA = "tracks.schema.json"
+FORMAT = "mvrank-tracks/1"  # the tag of every line of ``--json FILE`` (schema: mvrank.schemas.OUTPUTS)
 
 #: what the summary table's columns hold (printed above the table and in ``mvrank tracks --help``)
 COLUMNS = (
@@ -395,5 +394,5 @@ def _bar(total: int) -> Any:
     return progress_bar(total=total, desc="tracks", unit="batch") if show_progress() else None
 
 
-__all__ = ["COLUMNS", "FORMAT", "LEGEND", "SCHEMA", "Row", "add_parser", "auc", "check_scenes", "check_set", "plot",
+__all__ = ["COLUMNS", "FORMAT", "LEGEND", "Row", "add_parser", "auc", "check_scenes", "check_set", "plot",
            "resolve", "run", "summarise", "table"]

@@ -35,8 +35,7 @@ from mvrank.numeric.verdict import rank_verdict
 from mvrank.output import table as text_table
 from mvrank.theorem import instance_name, theorem_case
 
-FORMAT = "mvrank-sweep/1"
-SCHEMA = "sweep.schema.json"
+FORMAT = "mvrank-sweep/1"  # schema: mvrank.schemas.OUTPUTS
 VERDICTS = ("holds", "violated", "degenerate", "undecided")
 CHUNK = 250
 SEED_STRIDE = 10**9

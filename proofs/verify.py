@@ -49,7 +49,6 @@ from mvrank.proofs.claims import STATUSES, Claim, Size, Statement
 from mvrank.proofs.kernel import Step, Uses
 
 FORMAT = "mvrank-verify/1"
-SCHEMA = "verify.schema.json"  # beside this module: the JSON Schema of `to_json`'s object
 PAPER = "Ma, Huang, Vidal, Košecká, Sastry, Rank Conditions on the Multiple-View Matrix, IJCV 2004"
 PARTS = ("proof", "refute", "evidence")
 

@@ -18,8 +18,7 @@ from typing import Any
 
 from mvrank.output import progress_bar, write_atomically
 
-FORMAT = "mvrank-ideals/1"
-SCHEMA = "ideals.schema.json"
+FORMAT = "mvrank-ideals/1"  # schema: mvrank.schemas.OUTPUTS
 CAMERA_SETS = ("generic", "collinear", "coplanar", "coincident")  # = multiview.CAMERA_SETS (a test checks)
 
 

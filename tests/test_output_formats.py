@@ -81,12 +81,11 @@ def test_format_tags_are_the_modules_constants():
     from mvrank.proofs import verify
     from mvrank.symbolic import export, ideals_command
 
-    assert checking.FORMAT == FORMATS["check"][2] and checking.SCHEMA == FORMATS["check"][1]
-    assert tracks_command.FORMAT == FORMATS["tracks"][2] and tracks_command.SCHEMA == FORMATS["tracks"][1]
-    assert sweep.FORMAT == FORMATS["sweep"][2] and sweep.SCHEMA == FORMATS["sweep"][1]
+    for module, command in ((checking, "check"), (tracks_command, "tracks"), (sweep, "sweep"),
+                            (ideals_command, "ideals"), (verify, "verify")):
+        package, name, tag, _ = FORMATS[command]
+        assert module.FORMAT == tag and schemas.OUTPUTS[module.FORMAT] == (package, name), command
     assert section7.FORMAT == FORMATS["reproduce"][2]
-    assert ideals_command.FORMAT == FORMATS["ideals"][2] and ideals_command.SCHEMA == FORMATS["ideals"][1]
-    assert verify.FORMAT == FORMATS["verify"][2] and verify.SCHEMA == FORMATS["verify"][1]
     assert export.FORMAT == FORMATS["derive"][2]
 
 
