@@ -592,15 +592,16 @@ def _result(model: NoiseModel, dof: int, stat: float, rho: np.ndarray, rms: floa
         reason = (f"statistic {stat:.4g} ≤ {q:.4g}, but a mismatch in observation {weakest} (view "
                   f"{track.views[weakest]}, {track.kinds[weakest]}) {where}smaller than {bias[weakest]:.3g} px "
                   f"would go unseen with probability > {1 - model.power:g} (detect_px = {model.detect:g}): {why}")
+    elif two_views:
+        verdict = "holds"
+        reason = (f"statistic {stat:.4g} ≤ {q:.4g}, the χ²(1) quantile at α = {model.alpha:g} (two views: the "
+                  f"epipolar constraint, eq. 18); any single mismatch that moves a corner ≥ {model.detect:g} px "
+                  "across its epipolar line would have been seen — one along the epipolar line cannot be seen in "
+                  "two views (a third view decides it)")
     else:
         verdict = "holds"
         reason = (f"statistic {stat:.4g} ≤ {q:.4g}, the χ²({dof}) quantile at α = {model.alpha:g}; any single "
                   f"mismatch ≥ {model.detect:g} px would have been seen")
-        if two_views:
-            reason = (f"statistic {stat:.4g} ≤ {q:.4g}, the χ²(1) quantile at α = {model.alpha:g} (two views: the "
-                      f"epipolar constraint, eq. 18); any single mismatch that moves a corner ≥ {model.detect:g} px "
-                      "across its epipolar line would have been seen — one along the epipolar line cannot be seen "
-                      "in two views (a third view decides it)")
     return Result(verdict, stat, dof, q, log10_p, detectable_px=[float(b) for b in bias], weakest=weakest,
                   reason=reason, **common)
 
