@@ -22,6 +22,17 @@ class InputError(MvrankError):
         self.message = message
 
 
+class PixelScaleError(InputError):
+    """A view whose image coordinates cannot be read in pixels, under a noise model in pixels
+    (`mvrank.scene.Scene.pixel_scale_problem`): `why` says what is unknown, `fix` how a scene file states it; the
+    message is ``why: fix``. Callers with other words for the fix (`mvrank.testing`) use `why` alone."""
+
+    def __init__(self, field: str, why: str, fix: str) -> None:
+        super().__init__(field, f"{why}: {fix}")
+        self.why = why
+        self.fix = fix
+
+
 def field_path(parts: Iterable[str | int], root: str = "") -> str:
     """Render a JSON path: ``("cameras", 2, "R", 1, 0)`` → ``cameras[2].R[1][0]``."""
     out = root

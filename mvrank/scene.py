@@ -28,7 +28,7 @@ from pathlib import Path
 from typing import Any
 
 from mvrank import schemas
-from mvrank.errors import InputError
+from mvrank.errors import InputError, PixelScaleError
 from mvrank.features import Line3, project_point
 from mvrank.geometry import Camera, Frame, NormalizationError, cayley_rotation, intrinsics, normalize_cameras
 from mvrank.linalg import Matrix, Scalar, Vector, cross, det3, dot, matmul, matvec
@@ -93,10 +93,11 @@ class Scene:
             if k is not None and min(k[0], k[1]) >= MIN_PIXEL_FOCAL:
                 return None
             shown = "a singular block" if k is None else f"focal length {min(k[0], k[1]):.3g}"
-            return InputError(f"cameras[{view}]", f"an {{R, T}} camera ({shown}) maps to calibrated image "
-                                                  "coordinates, whose size in pixels is unknown, so a noise model in "
-                                                  f"pixels cannot be applied: give its intrinsics cameras[{view}].K "
-                                                  f"(with this view's features in pixels), or {fix}")
+            return PixelScaleError(f"cameras[{view}]", f"an {{R, T}} camera ({shown}) maps to calibrated image "
+                                                       "coordinates, whose size in pixels is unknown, so a noise "
+                                                       "model in pixels cannot be applied",
+                                   f"give its intrinsics cameras[{view}].K (with this view's features in pixels), "
+                                   f"or {fix}")
         if k is None:
             return None
         fx, fy, skew, _, _ = k
@@ -104,10 +105,10 @@ class Scene:
         metric = abs(skew) <= 1e-6 * f and abs(fx - fy) <= 1e-6 * f
         if not metric or f >= MIN_PIXEL_FOCAL:
             return None
-        return InputError(f"cameras[{view}].P", f"this camera is [R|t] up to intrinsics of focal length {f:.3g} image "
-                                                "units (no skew, square pixels), so its image coordinates are "
-                                                "calibrated or normalised, not pixels, and a noise model in pixels "
-                                                f"cannot be applied: {fix}")
+        return PixelScaleError(f"cameras[{view}].P", f"this camera is [R|t] up to intrinsics of focal length {f:.3g} "
+                                                     "image units (no skew, square pixels), so its image coordinates "
+                                                     "are calibrated or normalised, not pixels, and a noise model in "
+                                                     "pixels cannot be applied", fix)
 
     @property
     def m(self) -> int:

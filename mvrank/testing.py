@@ -28,6 +28,8 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
+from mvrank.errors import InputError, PixelScaleError
+
 __all__ = ["Case", "assert_rank_conditions", "check_case", "reference_cases"]
 
 
@@ -140,7 +142,6 @@ def assert_rank_conditions(cameras: Sequence[Any], tracks: Iterable[Any], *, kin
     ``mvrank check`` (one per track).
     """
     from mvrank.checking import check_scene
-    from mvrank.errors import InputError
     from mvrank.scene import build_scene
 
     if kind not in ("points", "lines"):
@@ -173,7 +174,7 @@ def assert_rank_conditions(cameras: Sequence[Any], tracks: Iterable[Any], *, kin
     return reports
 
 
-def _python_words(exc: Any, views: list[int]) -> str:
+def _python_words(exc: InputError, views: list[int]) -> str:
     """An `InputError` of the scene built from a track, in the caller's words: ``views[k].segments.L`` becomes
     "the observation in view v", ``cameras[k]`` becomes ``cameras[v]`` (v the caller's camera index), and a unit
     problem names the two ways to give pixels here."""
@@ -182,20 +183,17 @@ def _python_words(exc: Any, views: list[int]) -> str:
     def view(match: re.Match[str]) -> str:
         return str(views[int(match.group(1))])
 
-    text = f"{exc.field}: {exc.message}"
-    if "noise model in pixels cannot be applied" in exc.message:
+    if isinstance(exc, PixelScaleError):
         camera = re.match(r"cameras\[(\d+)\]", exc.field)
-        why = exc.message.split(": give")[0]
         where = f"cameras[{view(camera)}]" if camera else "cameras"
-        return (f"{where}: {why}: give the cameras as P = K[R|t] with the tracks in pixels, or as [R|t] with "
+        return (f"{where}: {exc.why}: give the cameras as P = K[R|t] with the tracks in pixels, or as [R|t] with "
                 "intrinsics=[K_0, K_1, …] and the tracks in pixels")
     segment = re.match(r"views\[(\d+)\]\.segments\.", exc.field)
     if segment:
         return (f"the observation in view {view(segment)} is a coimage (a, b, c), which has no endpoints: a noise "
                 "model in pixels measures a line by its segment; give ((x0, y0), (x1, y1)) in pixels")
-    text = re.sub(r"cameras\[(\d+)\]\.K", lambda m: f"intrinsics[{view(m)}]", text)
-    text = re.sub(r"views\[(\d+)\](\.(points|lines|segments)\.\w+)?", lambda m: f"the observation in view {view(m)}",
-                  text)
+    text = re.sub(r"cameras\[(\d+)\]\.K", lambda m: f"intrinsics[{view(m)}]", f"{exc.field}: {exc.message}")
+    text = re.sub(r"views\[(\d+)\](\.(points|lines)\.\w+)?", lambda m: f"the observation in view {view(m)}", text)
     return re.sub(r"cameras\[(\d+)\](\.P)?", lambda m: f"cameras[{view(m)}]", text)
 
 
