@@ -78,14 +78,12 @@ def add_parser(sub: Any) -> None:
 
 
 def _cmd_vectors(args: argparse.Namespace) -> int:
-    from tqdm import tqdm
-
+    from mvrank.output import progress_bar
     from mvrank.reference.corpus import write_corpus
 
     families = tuple(args.families or FAMILIES)
     print(f"mvrank vectors: seed {args.seed}", file=sys.stderr)
-    with tqdm(total=len(families), desc="vectors", unit="family", file=sys.stderr, delay=1.0, leave=False,
-              disable=not sys.stderr.isatty()) as bar:
+    with progress_bar(total=len(families), desc="vectors", unit="family", delay=1.0) as bar:
         paths = write_corpus(args.out, args.seed, families, progress=lambda _name: bar.update())
     for p in paths:
         if p.name != "vectors.schema.json":

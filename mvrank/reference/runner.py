@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import json
 import math
-import sys
 from collections import Counter
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
@@ -262,18 +261,16 @@ def vectors_of(docs: Iterable[dict[str, Any]], families: Iterable[str] | None = 
 
 def validate(target: Target, docs: list[dict[str, Any]], families: Iterable[str] | None = None,
              progress: bool | None = None) -> Report:
-    """Run `target` on every vector of `docs` (the chosen families) and judge each answer. `progress`: draw a
-    progress bar on standard error (default: only when standard error is a terminal)."""
-    from tqdm import tqdm
+    """Run `target` on every vector of `docs` (the chosen families) and judge each answer. A progress bar is drawn
+    on standard error when it is a terminal (`mvrank.output.progress_bar`), never with ``progress=False``."""
+    from mvrank.output import progress_bar
 
-    if progress is None:
-        progress = sys.stderr.isatty()
     chosen = set(families) if families else None
     todo = list(vectors_of(docs, chosen))
     cache: dict[str, Any] = {}
     rows = [run_vector(target, f, t, v, cache)
-            for f, t, v in tqdm(todo, desc=f"validate {target.name}", unit="vector", file=sys.stderr,
-                                disable=not progress, delay=1.0, leave=False)]
+            for f, t, v in progress_bar(todo, total=len(todo), desc=f"validate {target.name}", unit="vector",
+                                        quiet=progress is False, delay=1.0)]
     return Report(target, [d for d in docs if chosen is None or d["family"] in chosen], rows)
 
 
